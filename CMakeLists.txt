@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(t800emu VERSION 0.1.0 LANGUAGES CXX)
+
+# Build settings live on an INTERFACE target so every layer gets the same ones.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(T800EMU_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(T800EMU_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
+option(T800EMU_TESTS "Build the tests" ON)
+
+add_library(t800emu_options INTERFACE)
+target_compile_options(t800emu_options INTERFACE -Wall -Wextra -Wpedantic)
+target_include_directories(t800emu_options INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(t800emu_options INTERFACE T800EMU_VERSION="${PROJECT_VERSION}")
+if(T800EMU_SANITIZE)
+  target_compile_options(t800emu_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(t800emu_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(fmt REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(emulator)
+add_subdirectory(occam_kernels)
+add_subdirectory(tools)
+
+if(T800EMU_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

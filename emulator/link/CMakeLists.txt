@@ -1,0 +1,1 @@
+# placeholder: links arrive with issue 3

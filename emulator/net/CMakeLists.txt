@@ -1,0 +1,7 @@
+# Topology text format: plain-data model and parser (docs/topology-format.md).
+add_library(t800emu_net_topology STATIC topology.cpp)
+target_link_libraries(t800emu_net_topology PUBLIC t800emu_options PRIVATE fmt::fmt)
+
+# The network built from a topology: processors, environment (and links).
+add_library(t800emu_net STATIC network.cpp)
+target_link_libraries(t800emu_net PUBLIC t800emu_net_topology t800emu_t800 fmt::fmt)

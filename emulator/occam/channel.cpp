@@ -1,0 +1,58 @@
+#include "emulator/occam/channel.hpp"
+
+#include <stdexcept>
+
+namespace t800emu::occam {
+
+void ChannelBase::set_external_ready(bool r) {
+  external_ready_ = r;
+  if (r && alter_ != nullptr && alter_->wait_state().kind == WaitState::Kind::alt) {
+    alter_->where().make_ready(*alter_);
+  }
+}
+
+sim::Task ChannelBase::output_bytes(Process& p, const void* src) {
+  if (transport_ != nullptr) {
+    co_await transport_->output(p, *this, src, bytes_);
+    co_return;
+  }
+  p.charge(Operation::output, bytes_);
+  co_await p.spend();
+  if (writer_ != nullptr) throw std::logic_error("two processes output to channel " + name_);
+  if (reader_ != nullptr) {
+    // Second to arrive: copy, reschedule the reader, continue.
+    copy(reader_dst_, src);
+    Process* r = std::exchange(reader_, nullptr);
+    ++messages;
+    r->where().make_ready(*r);
+    co_return;
+  }
+  writer_ = &p;
+  writer_src_ = src;
+  if (alter_ != nullptr && alter_->wait_state().kind == WaitState::Kind::alt) {
+    alter_->where().make_ready(*alter_);
+  }
+  co_await p.block(WaitState::Kind::channel_output, name_);
+}
+
+sim::Task ChannelBase::input_bytes(Process& p, void* dst) {
+  if (transport_ != nullptr) {
+    co_await transport_->input(p, *this, dst, bytes_);
+    co_return;
+  }
+  p.charge(Operation::input, bytes_);
+  co_await p.spend();
+  if (reader_ != nullptr) throw std::logic_error("two processes input from channel " + name_);
+  if (writer_ != nullptr) {
+    copy(dst, writer_src_);
+    Process* w = std::exchange(writer_, nullptr);
+    ++messages;
+    w->where().make_ready(*w);
+    co_return;
+  }
+  reader_ = &p;
+  reader_dst_ = dst;
+  co_await p.block(WaitState::Kind::channel_input, name_);
+}
+
+}  // namespace t800emu::occam

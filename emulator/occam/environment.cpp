@@ -1,0 +1,79 @@
+#include "emulator/occam/environment.hpp"
+
+namespace t800emu::occam {
+
+namespace {
+constexpr std::int64_t kTickPs = 1'000'000;  // the environment keeps time in microseconds
+}
+
+void Environment::spend(Process& p, std::coroutine_handle<> h) {
+  p.take_pending();
+  p.request_yield(false);
+  kernel_.resume_at(kernel_.now(), h);
+}
+
+bool Environment::spend_now(Process& p) {
+  p.take_pending();
+  return true;
+}
+
+void Environment::block(Process& p, std::coroutine_handle<> h) { p.set_resume_point(h); }
+
+void Environment::make_ready(Process& p) {
+  p.set_wait_state({WaitState::Kind::running, {}});
+  kernel_.resume_at(kernel_.now(), p.resume_point());
+}
+
+void Environment::terminate(Process& p) { slots_[p.slot].reset(); }
+
+std::uint32_t Environment::timer(Priority) const {
+  return static_cast<std::uint32_t>(kernel_.now().ps() / kTickPs);
+}
+
+sim::Time Environment::time_after(Priority, std::uint32_t t) const {
+  const std::int64_t now_ticks = kernel_.now().ps() / kTickPs;
+  const auto delta = static_cast<std::int32_t>(t + 1 - static_cast<std::uint32_t>(now_ticks));
+  if (delta <= 0) return kernel_.now();
+  return sim::Time::at(sim::Duration::ps((now_ticks + delta) * kTickPs));
+}
+
+void Environment::wake_at(sim::Time t, Process& p) {
+  ++p.wake_epoch;
+  kernel_.call_at(t, &on_wake, this, (static_cast<std::uint64_t>(p.slot) << 32) | p.wake_epoch);
+}
+
+void Environment::on_wake(void* self, std::uint64_t arg) {
+  auto& env = *static_cast<Environment*>(self);
+  const auto slot = static_cast<std::uint32_t>(arg >> 32);
+  if (slot >= env.slots_.size() || !env.slots_[slot]) return;
+  Process& p = *env.slots_[slot];
+  const auto kind = p.wait_state().kind;
+  if (p.wake_epoch != static_cast<std::uint32_t>(arg)) return;
+  if (kind == WaitState::Kind::timer || kind == WaitState::Kind::alt) env.make_ready(p);
+}
+
+Process& Environment::create(std::string name, Priority pri) {
+  slots_.push_back(std::make_unique<Process>(std::move(name), pri, *this));
+  slots_.back()->slot = static_cast<std::uint32_t>(slots_.size() - 1);
+  return *slots_.back();
+}
+
+void Environment::start(Process& p, sim::Task body) {
+  kernel_.spawn(run_process(p, std::move(body)), name_ + ":" + p.name());
+}
+
+Process& Environment::run(std::string name, sim::Task body) {
+  Process& p = create(std::move(name), Priority::high);
+  start(p, std::move(body));
+  return p;
+}
+
+std::vector<const Process*> Environment::processes() const {
+  std::vector<const Process*> out;
+  for (const auto& s : slots_) {
+    if (s) out.push_back(s.get());
+  }
+  return out;
+}
+
+}  // namespace t800emu::occam

@@ -1,0 +1,28 @@
+#pragma once
+// occam PAR: the parent starts each branch as a new process (startp) on its own processor at
+// its own priority, and waits until every branch has ended (endp; the last one reschedules the
+// parent). A branch is a Task taking its Process& as first parameter.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "emulator/occam/process.hpp"
+
+namespace t800emu::occam {
+
+class Par {
+ public:
+  using Branch = std::function<sim::Task(Process&)>;  // a factory, not itself a coroutine
+  explicit Par(std::string name) : name_(std::move(name)) {}
+  Par& add(Branch b) {
+    branches_.push_back(std::move(b));
+    return *this;
+  }
+  sim::Task run(Process& parent);
+
+ private:
+  std::string name_;
+  std::vector<Branch> branches_;
+};
+
+}  // namespace t800emu::occam

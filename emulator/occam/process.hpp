@@ -1,0 +1,153 @@
+#pragma once
+// An occam process: a coroutine with a place to run. The occam layer is written against the
+// small Scheduler interface below, which a processor model (t800::Processor) implements; the
+// occam layer itself knows nothing of the T800 (architecture.md §2).
+#include <coroutine>
+#include <cstdint>
+#include <string>
+
+#include "emulator/sim/kernel.hpp"
+
+namespace t800emu::occam {
+
+enum class Priority { high, low };
+inline const char* to_string(Priority p) { return p == Priority::high ? "high" : "low"; }
+
+// What a blocked process is waiting for; named in deadlock reports.
+struct WaitState {
+  enum class Kind { running, ready, channel_input, channel_output, alt, timer, par_join, link };
+  Kind kind = Kind::ready;
+  std::string object;  // channel name, "timer", ...
+};
+const char* to_string(WaitState::Kind k);
+
+// Instructions whose cost the occam layer charges; the processor prices them (t800 cost table).
+enum class Operation {
+  output,          // out of a message (bytes given)
+  input,           // in of a message (bytes given)
+  alt_start,       // alt / talt
+  enable_channel_ready,
+  enable_channel_not_ready,
+  enable_timer,
+  enable_skip,
+  alt_wait_ready,  // altwt/taltwt when a guard is already ready
+  alt_wait_block,  // altwt/taltwt that deschedules
+  disable_channel,
+  disable_timer,
+  disable_skip,
+  alt_end,
+  timer_read,      // ldtimer + store
+  timer_wait_past,
+  timer_wait_block,
+  start_process,   // startp
+  end_process,     // endp
+};
+
+class Process;
+
+class Scheduler {
+ public:
+  virtual ~Scheduler() = default;
+  virtual sim::Kernel& kernel() = 0;
+  virtual const std::string& name() const = 0;
+  // Spend p's pending cycles on the CPU, then resume h (p may be preempted or timesliced).
+  virtual void spend(Process& p, std::coroutine_handle<> h) = 0;
+  // The fast path of spend: if nothing can interrupt, spend p's cycles now and return true.
+  virtual bool spend_now(Process& p) = 0;
+  // p has blocked (its pending cycles are spent): free the CPU; h resumes after make_ready(p).
+  virtual void block(Process& p, std::coroutine_handle<> h) = 0;
+  // A blocked (or new) process becomes ready to run.
+  virtual void make_ready(Process& p) = 0;
+  // p has ended: free the CPU.
+  virtual void terminate(Process& p) = 0;
+  // Value of the timer of the given priority (timer 0: high, timer 1: low), in ticks.
+  virtual std::uint32_t timer(Priority pri) const = 0;
+  // The earliest time at which timer(pri) is AFTER t (i.e. timer − t > 0, modulo 2^32).
+  virtual sim::Time time_after(Priority pri, std::uint32_t t) const = 0;
+  virtual std::uint32_t cycles(Operation op, std::uint32_t bytes = 0) const = 0;
+  // Make p ready at time t if it is then still blocked on a timer or an ALT; a later
+  // cancel_wake(p) (or a new wake_at) voids it. The processor's timer queue does this.
+  virtual void wake_at(sim::Time t, Process& p) = 0;
+  virtual void cancel_wake(Process& p) = 0;
+  // New processes started by PAR run here.
+  virtual Process& create(std::string name, Priority pri) = 0;
+  virtual void start(Process& p, sim::Task body) = 0;
+};
+
+class Process {
+ public:
+  Process(std::string name, Priority pri, Scheduler& where)
+      : name_(std::move(name)), priority_(pri), where_(&where) {}
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  const std::string& name() const { return name_; }
+  Priority priority() const { return priority_; }
+  Scheduler& where() const { return *where_; }
+  sim::Time now() const { return where_->kernel().now(); }
+
+  // Costed arithmetic adds cycles here; they are spent at the next point where time matters.
+  void charge(std::uint64_t cycles) { pending_ += cycles; }
+  void charge(Operation op, std::uint32_t bytes = 0) { pending_ += where_->cycles(op, bytes); }
+  std::uint64_t pending() const { return pending_; }
+  std::uint64_t take_pending() { return std::exchange(pending_, 0); }
+  void set_pending(std::uint64_t c) { pending_ = c; }
+
+  // co_await p.spend(): let the charged cycles pass on the processor.
+  struct SpendAwaiter {
+    Process& p;
+    bool await_ready() const noexcept {
+      if (p.yield_requested_) return false;
+      return p.pending_ == 0 || p.where_->spend_now(p);
+    }
+    void await_suspend(std::coroutine_handle<> h) { p.where_->spend(p, h); }
+    void await_resume() const noexcept {}
+  };
+  SpendAwaiter spend() { return {*this}; }
+
+  // co_await p.block(wait): deschedule until someone calls make_ready on this process.
+  // (The awaiter is trivially destructible: GCC 12 mis-destroys awaiter temporaries that own
+  // strings, so the wait state is stored before suspending.)
+  struct BlockAwaiter {
+    Process& p;
+    bool await_ready() const noexcept { return false; }
+    void await_suspend(std::coroutine_handle<> h) { p.where_->block(p, h); }
+    void await_resume() const noexcept {}
+  };
+  // Takes the object's name by reference: no temporaries in co_await expressions (GCC 12).
+  BlockAwaiter block(WaitState::Kind kind, const std::string& object) {
+    wait_.kind = kind;
+    wait_.object = object;
+    return {*this};
+  }
+
+  // Scheduler bookkeeping.
+  const WaitState& wait_state() const { return wait_; }
+  void set_wait_state(WaitState w) { wait_ = std::move(w); }
+  std::coroutine_handle<> resume_point() const { return resume_; }
+  void set_resume_point(std::coroutine_handle<> h) { resume_ = h; }
+  void request_yield(bool on) { yield_requested_ = on; }
+  bool yield_requested() const { return yield_requested_; }
+  bool finished() const { return finished_; }
+  void set_finished() { finished_ = true; }
+
+  std::uint64_t busy_cycles = 0;  // cycles spent on the CPU, for utilisation reports
+  std::uint32_t slot = 0;         // the scheduler's index for this process
+  std::uint32_t wake_epoch = 0;   // bumped to void pending timer wake-ups
+
+ private:
+  std::string name_;
+  Priority priority_;
+  Scheduler* where_;
+  std::uint64_t pending_ = 0;
+  WaitState wait_;
+  std::coroutine_handle<> resume_;
+  bool yield_requested_ = false;
+  bool finished_ = false;
+};
+
+// The body a processor spawns for a process: wait to be dispatched, run, spend what is left,
+// and terminate (endp/stopp).
+sim::Task run_process(Process& p, sim::Task body);
+
+}  // namespace t800emu::occam

@@ -1,0 +1,101 @@
+#include "emulator/report/run_summary.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+namespace t800emu::report {
+
+namespace {
+std::string diff_text(double emulated, std::optional<double> paper) {
+  if (!paper) return "";
+  const double d = emulated - *paper;
+  return fmt::format("{:+.1f} us ({:+.1f}%)", d, 100.0 * d / *paper);
+}
+}  // namespace
+
+std::string format_text(const RunSummary& s) {
+  std::string out;
+  auto line = [&out](const std::string& l) { out += l + "\n"; };
+  line(fmt::format("t800emu {} - topology {} - program {} ({}, trig {}, parameters as {})", s.version,
+                   s.topology, s.program, s.precision, s.trig, s.parameters));
+  for (const auto& p : s.processors) {
+    line(fmt::format("  processor {}: {}, {}", p.name, p.type, p.memory));
+  }
+  line(fmt::format("  {} periods of {:.0f} us, {:.3f} s emulated", s.periods, s.period_us, s.emulated_s));
+  line("");
+  if (!s.levels.empty()) {
+    line("level   timer 0 (mean)   ticks     exact        paper    difference (timer 0 - paper)");
+    for (const auto& l : s.levels) {
+      line(fmt::format("{:<7} {:>10.3f} us   {:>3}..{:<3}  {:>8.3f} us  {:>6}   {}", l.level, l.timer_us_mean,
+                       l.ticks_min, l.ticks_max, l.exact_us_mean,
+                       l.paper_us ? fmt::format("{:.0f} us", *l.paper_us) : "", diff_text(l.timer_us_mean, l.paper_us)));
+    }
+    line(fmt::format("{:<7} {:>10.3f} us   {:>8}  {:>8.3f} us  {:>6}   {}", "total", s.total_timer_us, "",
+                     s.total_exact_us, s.paper_total_us ? fmt::format("{:.0f} us", *s.paper_total_us) : "",
+                     diff_text(s.total_timer_us, s.paper_total_us)));
+    line("");
+  }
+  line(fmt::format("deadline {:.0f} us: met {}/{}, missed {}; latency sample->torque worst {:.3f} us, mean {:.3f} us",
+                   s.period_us, s.periods - s.deadline_misses, s.periods, s.deadline_misses, s.latency_worst_us,
+                   s.latency_mean_us));
+  line(fmt::format("throughput: the network could sustain {:.0f} periods/s", s.throughput_per_s));
+  for (const auto& p : s.processors) {
+    line(fmt::format("processor {}: busy {:.2f}% (high priority {:.2f}%), preemptions {}, timeslices {}", p.name,
+                     100 * p.busy_share, 100 * p.busy_high_share, p.preemptions, p.timeslices));
+  }
+  for (const auto& l : s.links) {
+    line(fmt::format("link {} at {} Mbit/s: {} bytes, busy {:.2f}%", l.name, l.mbit_per_s, l.bytes, 100 * l.busy_share));
+  }
+  line(fmt::format("torques (last period): tau1 = {:.6g} N m, tau2 = {:.6g} N m; torque hash {:016x}", s.last_torques[0],
+                   s.last_torques[1], s.torque_hash));
+  line(fmt::format("tracking: worst |q - q_d| = {:.6f} rad", s.worst_tracking_error_rad));
+  return out;
+}
+
+std::string format_json(const RunSummary& s) {
+  nlohmann::ordered_json j;
+  j["version"] = s.version;
+  j["topology"] = s.topology;
+  j["program"] = s.program;
+  j["precision"] = s.precision;
+  j["trig"] = s.trig;
+  j["parameters"] = s.parameters;
+  j["period_us"] = s.period_us;
+  j["periods"] = s.periods;
+  auto& levels = j["levels"] = nlohmann::ordered_json::array();
+  for (const auto& l : s.levels) {
+    nlohmann::ordered_json o;
+    o["level"] = l.level;
+    o["emulated_us"] = l.timer_us_mean;
+    o["ticks_min"] = l.ticks_min;
+    o["ticks_max"] = l.ticks_max;
+    o["exact_us"] = l.exact_us_mean;
+    o["paper_us"] = l.paper_us ? nlohmann::ordered_json(*l.paper_us) : nlohmann::ordered_json(nullptr);
+    levels.push_back(o);
+  }
+  j["total_us"] = s.total_timer_us;
+  j["total_exact_us"] = s.total_exact_us;
+  j["paper_total_us"] = s.paper_total_us ? nlohmann::ordered_json(*s.paper_total_us) : nlohmann::ordered_json(nullptr);
+  j["latency_us"] = s.latency_worst_us;
+  j["latency_mean_us"] = s.latency_mean_us;
+  j["throughput_per_s"] = s.throughput_per_s;
+  j["deadline_misses"] = s.deadline_misses;
+  auto& procs = j["processors"] = nlohmann::ordered_json::array();
+  for (const auto& p : s.processors) {
+    procs.push_back({{"name", p.name}, {"type", p.type}, {"memory", p.memory}, {"busy_share", p.busy_share},
+                     {"busy_high_share", p.busy_high_share}, {"preemptions", p.preemptions},
+                     {"timeslices", p.timeslices}});
+  }
+  auto& links = j["links"] = nlohmann::ordered_json::array();
+  for (const auto& l : s.links) {
+    links.push_back({{"name", l.name}, {"mbit_per_s", l.mbit_per_s}, {"bytes", l.bytes}, {"busy_share", l.busy_share}});
+  }
+  j["emulated_s"] = s.emulated_s;
+  j["torques"] = {s.last_torques[0], s.last_torques[1]};
+  j["torque_hash"] = fmt::format("{:016x}", s.torque_hash);
+  j["worst_tracking_error_rad"] = s.worst_tracking_error_rad;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace t800emu::report

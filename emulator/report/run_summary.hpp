@@ -1,0 +1,62 @@
+#pragma once
+// Everything a run report says, as plain data with simulated quantities only (no wall clock,
+// no addresses), so that the same input gives byte-identical reports (architecture.md §5).
+#include <cstdint>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace t800emu::report {
+
+struct LevelSummary {
+  int level = 0;
+  double timer_us_mean = 0;   // timer 0 ticks between the reads around the level, mean
+  std::uint32_t ticks_min = 0, ticks_max = 0;
+  double exact_us_mean = 0;   // the emulated time between the two reads, exactly
+  std::optional<double> paper_us;
+};
+
+struct ProcessorSummary {
+  std::string name;
+  std::string type;         // "T800-20"
+  std::string memory;       // "on-chip" / "external, 2 wait states"
+  double busy_share = 0;    // of the emulated time
+  double busy_high_share = 0;
+  std::uint64_t preemptions = 0, timeslices = 0;
+};
+
+struct LinkSummary {
+  std::string name;         // "master.link0 -> worker[0].link1"
+  int mbit_per_s = 0;
+  std::uint64_t bytes = 0;
+  double busy_share = 0;
+};
+
+struct RunSummary {
+  std::string version;
+  std::string topology;      // file name as given
+  std::string program;
+  std::string precision;     // REAL32 / REAL64
+  std::string trig;          // once / where-written
+  std::string parameters;    // VAL / variables
+  double period_us = 1000;
+  std::uint64_t periods = 0;
+  std::vector<LevelSummary> levels;
+  double total_timer_us = 0, total_exact_us = 0;
+  std::optional<double> paper_total_us;
+  double latency_worst_us = 0, latency_mean_us = 0;
+  double throughput_per_s = 0;  // periods per second the network could sustain
+  std::uint64_t deadline_misses = 0;
+  std::vector<ProcessorSummary> processors;
+  std::vector<LinkSummary> links;
+  double emulated_s = 0;
+  std::array<double, 2> last_torques{0, 0};
+  std::uint64_t torque_hash = 0;
+  double worst_tracking_error_rad = 0;
+};
+
+std::string format_text(const RunSummary& s);
+std::string format_json(const RunSummary& s);
+
+}  // namespace t800emu::report

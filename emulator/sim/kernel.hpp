@@ -1,0 +1,121 @@
+#pragma once
+// The discrete-event kernel: one queue of events in a total order, (time, sequence), so that the
+// same input always runs the same way (architecture.md §2). It knows nothing of the T800.
+#include <coroutine>
+#include <cstdint>
+#include <exception>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "emulator/sim/task.hpp"
+#include "emulator/sim/time.hpp"
+
+namespace t800emu::sim {
+
+// An exception thrown inside a process, re-raised from Kernel::run() with the process's name.
+class ProcessError : public std::runtime_error {
+ public:
+  ProcessError(std::string process, const std::string& what)
+      : std::runtime_error("process '" + process + "': " + what), process_(std::move(process)) {}
+  const std::string& process() const { return process_; }
+
+ private:
+  std::string process_;
+};
+
+// Cancellation is lazy (as SystemC's sc_event::cancel): an event may carry a guard, a counter
+// owned by whoever scheduled it; the event fires only if the counter still holds the value it
+// had when the event was scheduled. Bumping the counter cancels every event guarded by it.
+struct Guard {
+  const std::uint64_t* counter = nullptr;
+  std::uint64_t expected = 0;
+  bool live() const { return counter == nullptr || *counter == expected; }
+};
+
+class Kernel {
+ public:
+  using Callback = void (*)(void* target, std::uint64_t arg);
+
+  enum class Outcome {
+    finished,    // every spawned task ran to its end
+    idle,        // nothing left to do but some tasks never finished: they are blocked
+    time_limit,  // the next event lies beyond the limit given to run()
+    stopped,     // stop() was called
+  };
+
+  Kernel() = default;
+  Kernel(const Kernel&) = delete;
+  Kernel& operator=(const Kernel&) = delete;
+  ~Kernel();
+
+  Time now() const { return now_; }
+
+  void resume_at(Time t, std::coroutine_handle<> h, Guard g = {});
+  void call_at(Time t, Callback fn, void* target, std::uint64_t arg = 0, Guard g = {});
+
+  // Takes ownership of a top-level task; it first runs at the current time, in spawn order.
+  void spawn(Task task, std::string name);
+
+  // Runs events up to and including `limit`; throws ProcessError if a task throws.
+  Outcome run(Time limit = Time::max());
+  void stop() { stop_requested_ = true; }
+
+  // Moves the clock to t at once if no event could come before it (the queue's next event is
+  // later than t and t is within the run's limit): a burst of CPU time with nothing to
+  // interfere needs no event, and gives the same times as if it had one.
+  bool try_advance(Time t) {
+    if (t > limit_ || (!queue_.empty() && queue_.front().at <= t)) return false;
+    now_ = t;
+    return true;
+  }
+
+  std::size_t unfinished() const { return spawned_.size() - finished_; }
+  std::uint64_t events_processed() const { return events_processed_; }
+
+  // co_await kernel.delay(d): resume after d of simulated time.
+  struct DelayAwaiter {
+    Kernel& k;
+    Duration d;
+    bool await_ready() const noexcept { return d <= Duration{}; }
+    void await_suspend(std::coroutine_handle<> h) { k.resume_at(k.now() + d, h); }
+    void await_resume() const noexcept {}
+  };
+  DelayAwaiter delay(Duration d) { return {*this, d}; }
+
+ private:
+  friend struct Task::FinalAwaiter;
+  struct Event {
+    Time at;
+    std::uint64_t seq;
+    Callback fn;
+    void* target;
+    std::uint64_t arg;
+    Guard guard;
+  };
+  struct Later {
+    bool operator()(const Event& a, const Event& b) const {
+      return a.at != b.at ? a.at > b.at : a.seq > b.seq;
+    }
+  };
+  struct Spawned {
+    Task::Handle handle;
+    std::string name;
+  };
+
+  void push(Event e);
+  void task_finished(std::size_t slot);
+
+  Time now_;
+  Time limit_ = Time::max();
+  std::uint64_t next_seq_ = 0;
+  std::uint64_t events_processed_ = 0;
+  std::vector<Event> queue_;  // a binary heap ordered by Later
+  std::vector<Spawned> spawned_;
+  std::size_t finished_ = 0;
+  std::exception_ptr failure_;
+  std::string failed_name_;
+  bool stop_requested_ = false;
+};
+
+}  // namespace t800emu::sim

@@ -1,0 +1,77 @@
+#pragma once
+// The coroutine type every emulated process and sub-process is written as.
+//
+// Coroutine rules (style habit 5):
+//  - A Task starts suspended. Top-level tasks are handed to Kernel::spawn, which owns the frame
+//    from then on; a Task that is co_awaited is owned by the awaiting expression and runs at once
+//    (symmetric transfer), resuming the awaiter when it finishes.
+//  - An exception escaping a task is stored in its promise. An awaited task rethrows it in the
+//    awaiter; a top-level task's exception leaves Kernel::run() as a ProcessError naming it.
+//  - Coroutines take their parameters by value (or by reference to objects that outlive the
+//    run, such as processors and channels); never write a capturing lambda as a coroutine.
+#include <coroutine>
+#include <exception>
+#include <utility>
+
+namespace t800emu::sim {
+
+class Kernel;
+
+class [[nodiscard]] Task {
+ public:
+  struct promise_type;
+  using Handle = std::coroutine_handle<promise_type>;
+
+  struct FinalAwaiter {
+    bool await_ready() const noexcept { return false; }
+    std::coroutine_handle<> await_suspend(Handle h) noexcept;
+    void await_resume() const noexcept {}
+  };
+
+  struct promise_type {
+    std::coroutine_handle<> continuation;  // the awaiting coroutine, if awaited
+    std::exception_ptr error;
+    Kernel* owner = nullptr;  // set by Kernel::spawn for top-level tasks
+    std::size_t slot = 0;     // the owner's index for this task
+
+    Task get_return_object() { return Task{Handle::from_promise(*this)}; }
+    std::suspend_always initial_suspend() noexcept { return {}; }
+    FinalAwaiter final_suspend() noexcept { return {}; }
+    void return_void() noexcept {}
+    void unhandled_exception() noexcept { error = std::current_exception(); }
+  };
+
+  Task(Task&& o) noexcept : h_(std::exchange(o.h_, {})) {}
+  Task& operator=(Task&& o) noexcept {
+    if (this != &o) {
+      reset();
+      h_ = std::exchange(o.h_, {});
+    }
+    return *this;
+  }
+  Task(const Task&) = delete;
+  Task& operator=(const Task&) = delete;
+  ~Task() { reset(); }
+
+  // Awaiting a task runs it as a sub-process of the awaiter.
+  bool await_ready() const noexcept { return !h_ || h_.done(); }
+  std::coroutine_handle<> await_suspend(std::coroutine_handle<> awaiter) noexcept {
+    h_.promise().continuation = awaiter;
+    return h_;
+  }
+  void await_resume() {
+    if (h_ && h_.promise().error) std::rethrow_exception(h_.promise().error);
+  }
+
+  Handle release() { return std::exchange(h_, {}); }
+
+ private:
+  explicit Task(Handle h) : h_(h) {}
+  void reset() {
+    if (h_) h_.destroy();
+    h_ = {};
+  }
+  Handle h_;
+};
+
+}  // namespace t800emu::sim

@@ -1,0 +1,215 @@
+#pragma once
+// The one table of T800 numbers: instruction cycle counts, FPU times, timers, scheduler,
+// memory and links, each with its source and confidence (../shared/reference/t800-timing.md,
+// whose source tags are used here). docs/cost-model.md explains the choices; `t800emu costs`
+// prints this table. Nothing else in the emulator may hold a T800 number.
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+namespace t800emu::t800 {
+
+enum class Instr : std::uint8_t {
+  // direct functions (t800-timing.md §2a)
+  j, ldlp, ldnl, ldc, ldnlp, ldl, adc, call, cj_taken, cj_not_taken, ajw, eqc, stl, stnl,
+  // operations (§2b)
+  rev, add, sub, diff, sum, and_, or_, xor_, not_, gt, mul, div, rem, ldpi, ret, dup,
+  prod_base, shl_base, shr_base, lsum, ldiff, lmul, ldiv, norm_base, lshl_base, lshr_base,
+  xdble, csngl, mint, ldtimer, tin_past, tin_wait, alt, talt, altend, altwt_ready, altwt_wait,
+  taltwt_ready, taltwt_wait, enbc_ready, enbc_not_ready, enbs, enbt, disc, diss, dist,
+  startp, endp, stopp, runp, in_base, out_base, outword, testerr,
+  // FPU (§4); REAL32 = sn, REAL64 = db; "typ" column
+  fpldnlsn, fpldnldb, fpldzerosn, fpldzerodb, fpstnlsn, fpstnldb, fpstnli32,
+  fpldnladdsn, fpldnladddb, fpldnlmulsn, fpldnlmuldb,
+  fpadd, fpsub, fpmulsn, fpmuldb, fpdivsn, fpdivdb,
+  fpgt, fpeq, fpnan, fpnotfinite, fprev, fpdup, fpint, fprtoi32, fpi32tor32, fpi32tor64,
+  fpchkerr, fpentry,
+  // selector-sequence ops (ldc n; fpentry): listed op time only, fpentry added by the encoder
+  fpuabs, fpur32tor64, fpur64tor32, fpumulby2, fpudivby2,
+  count
+};
+
+struct InstrInfo {
+  std::string_view name;
+  std::uint16_t cycles;      // on-chip memory, no operand prefixes
+  std::uint8_t code_bytes;   // instruction bytes before operand prefixes (opr >= 16 needs a pfix)
+  std::uint8_t data_words;   // data memory words read or written (for external-memory cost)
+  std::string_view source;
+  char confidence;           // H, M or L as in t800-timing.md
+};
+
+// Cycle counts include the pfix of a two-byte operation (t800-timing.md §1: "add one cycle for
+// the prefix"), so code_bytes == 2 entries already carry that cycle.
+inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> kInstructions = {{
+    {"j", 3, 1, 0, "T4NB §2a", 'M'},
+    {"ldlp", 1, 1, 0, "T4NB §2a", 'M'},
+    {"ldnl", 2, 1, 1, "T4NB §2a", 'M'},
+    {"ldc", 1, 1, 0, "T4NB §2a", 'M'},
+    {"ldnlp", 1, 1, 0, "T4NB §2a", 'M'},
+    {"ldl", 2, 1, 1, "T4NB §2a", 'M'},
+    {"adc", 1, 1, 0, "T4NB §2a", 'M'},
+    {"call", 7, 1, 4, "T4NB §2a (stores Iptr, A, B, C)", 'M'},
+    {"cj (taken)", 4, 1, 0, "T4NB §2a", 'M'},
+    {"cj (not taken)", 2, 1, 0, "T4NB §2a", 'M'},
+    {"ajw", 1, 1, 0, "T4NB §2a", 'M'},
+    {"eqc", 2, 1, 0, "T4NB §2a", 'M'},
+    {"stl", 1, 1, 1, "T4NB §2a", 'M'},
+    {"stnl", 2, 1, 1, "T4NB §2a", 'M'},
+    {"rev", 1, 1, 0, "T4NB §2b (opr 0)", 'M'},
+    {"add", 1, 1, 0, "T4NB §2b (opr 5)", 'M'},
+    {"sub", 1, 1, 0, "T4NB §2b (opr 12)", 'M'},
+    {"diff", 1, 1, 0, "T4NB §2b (opr 4)", 'M'},
+    {"sum", 2, 2, 0, "T4NB §2b 1 + pfix (opr #52)", 'M'},
+    {"and", 2, 2, 0, "T4NB §2b 1 + pfix (opr #46)", 'M'},
+    {"or", 2, 2, 0, "T4NB §2b 1 + pfix (opr #4B)", 'M'},
+    {"xor", 2, 2, 0, "T4NB §2b 1 + pfix (opr #33)", 'M'},
+    {"not", 2, 2, 0, "T4NB §2b 1 + pfix (opr #32)", 'M'},
+    {"gt", 2, 1, 0, "T4NB §2b (opr 9)", 'M'},
+    {"mul", 39, 2, 0, "38 (datasheet recollection, preferred in t800-timing.md §9; T4NB 40, DZ 38) + pfix", 'L'},
+    {"div", 40, 2, 0, "T4NB 39 + pfix (DZ says 42)", 'L'},
+    {"rem", 38, 2, 0, "T4NB 37 + pfix", 'M'},
+    {"ldpi", 3, 2, 0, "T4NB 2 + pfix (opr #1B)", 'M'},
+    {"ret", 6, 2, 0, "T4NB 5 + pfix (opr #20)", 'M'},
+    {"dup", 2, 2, 0, "T4NB 1 + pfix (opr #5A)", 'M'},
+    {"prod (+b)", 4, 1, 0, "T4NB b+4, b = highest set bit of A (opr 8)", 'M'},
+    {"shl (+n)", 3, 2, 0, "T4NB n+2 + pfix (opr #41)", 'M'},
+    {"shr (+n)", 3, 2, 0, "T4NB n+2 + pfix (opr #40)", 'M'},
+    {"lsum", 3, 2, 0, "T4NB 2 + pfix", 'M'},
+    {"ldiff", 3, 2, 0, "T4NB 2 + pfix", 'M'},
+    {"lmul", 34, 2, 0, "T4NB 33 + pfix", 'M'},
+    {"ldiv", 36, 2, 0, "T4NB 35 + pfix", 'M'},
+    {"norm (+n)", 6, 2, 0, "T4NB n+5 + pfix", 'M'},
+    {"lshl (+n)", 4, 2, 0, "T4NB n+3 + pfix", 'M'},
+    {"lshr (+n)", 4, 2, 0, "T4NB n+3 + pfix", 'M'},
+    {"xdble", 3, 2, 0, "T4NB 2 + pfix", 'M'},
+    {"csngl", 4, 2, 0, "T4NB 3 + pfix", 'M'},
+    {"mint", 2, 2, 0, "T4NB 1 + pfix (opr #42)", 'M'},
+    {"ldtimer", 3, 2, 0, "T4NB 2 + pfix (opr #22)", 'M'},
+    {"tin (time past)", 5, 2, 0, "T4NB 4 + pfix (opr #2B)", 'M'},
+    {"tin (waits)", 31, 2, 0, "T4NB 30 + pfix", 'M'},
+    {"alt", 3, 2, 0, "T4NB 2 + pfix", 'M'},
+    {"talt", 5, 2, 0, "T4NB 4 + pfix", 'M'},
+    {"altend", 5, 2, 0, "T4NB 4 + pfix", 'M'},
+    {"altwt (guard ready)", 6, 2, 0, "T4NB 5 + pfix", 'M'},
+    {"altwt (waits)", 18, 2, 0, "T4NB 17 + pfix", 'M'},
+    {"taltwt (time past)", 16, 2, 0, "T4NB 15 + pfix", 'M'},
+    {"taltwt (waits)", 49, 2, 0, "T4NB 48 + pfix", 'M'},
+    {"enbc (ready)", 8, 2, 0, "T4NB 7 + pfix", 'M'},
+    {"enbc (not ready)", 6, 2, 0, "T4NB 5 + pfix", 'M'},
+    {"enbs", 4, 2, 0, "T4NB 3 + pfix", 'M'},
+    {"enbt", 9, 2, 0, "T4NB 8 + pfix", 'M'},
+    {"disc", 9, 2, 0, "T4NB 8 + pfix", 'M'},
+    {"diss", 5, 2, 0, "T4NB 4 + pfix", 'M'},
+    {"dist", 24, 2, 0, "T4NB 23 + pfix", 'M'},
+    {"startp", 12, 1, 0, "T4NB (opr 13)", 'M'},
+    {"endp", 13, 1, 0, "T4NB (opr 3)", 'M'},
+    {"stopp", 12, 2, 0, "T4NB 11 + pfix", 'M'},
+    {"runp", 11, 2, 0, "T4NB 10 + pfix", 'M'},
+    {"in (+2w)", 19, 1, 0, "T4NB 2w+19, w = words (opr 7)", 'M'},
+    {"out (+2w)", 19, 1, 0, "T4NB 2w+19, w = words (opr 11)", 'M'},
+    {"outword", 24, 2, 0, "T4NB 23 + pfix (DZ says 25)", 'L'},
+    {"testerr", 3, 2, 0, "T4NB 2 + pfix", 'M'},
+    {"fpldnlsn", 3, 2, 1, "T4NB §4 2 + pfix", 'M'},
+    {"fpldnldb", 4, 2, 2, "T4NB §4 3 + pfix", 'M'},
+    {"fpldzerosn", 3, 2, 0, "T4NB §4 2 + pfix", 'M'},
+    {"fpldzerodb", 3, 2, 0, "T4NB §4 2 + pfix", 'M'},
+    {"fpstnlsn", 3, 2, 1, "T4NB §4 2 + pfix", 'M'},
+    {"fpstnldb", 4, 2, 2, "T4NB §4 3 + pfix", 'M'},
+    {"fpstnli32", 5, 2, 1, "T4NB §4 4 + pfix", 'M'},
+    {"fpldnladdsn", 9, 2, 1, "T4NB §4 8 (typ) + pfix", 'M'},
+    {"fpldnladddb", 10, 2, 2, "T4NB §4 9 (typ) + pfix", 'M'},
+    {"fpldnlmulsn", 14, 2, 1, "T4NB §4 13 (typ) + pfix", 'M'},
+    {"fpldnlmuldb", 22, 2, 2, "T4NB §4 21 (typ) + pfix", 'M'},
+    {"fpadd", 7, 2, 0, "T4NB §4 6 (typ) + pfix", 'M'},
+    {"fpsub", 7, 2, 0, "T4NB §4 6 (typ) + pfix", 'M'},
+    {"fpmul (REAL32)", 12, 2, 0, "T4NB §4 11 (typ; '11/ 8' typo corrected) + pfix", 'M'},
+    {"fpmul (REAL64)", 19, 2, 0, "T4NB §4 18 (typ) + pfix", 'M'},
+    {"fpdiv (REAL32)", 17, 2, 0, "T4NB §4 16 (typ) + pfix", 'M'},
+    {"fpdiv (REAL64)", 32, 2, 0, "T4NB §4 31 (typ) + pfix", 'M'},
+    {"fpgt", 5, 2, 0, "T4NB §4 4 (typ) + pfix", 'M'},
+    {"fpeq", 4, 2, 0, "T4NB §4 3 (typ) + pfix", 'M'},
+    {"fpnan", 3, 2, 0, "T4NB §4 2 + pfix", 'M'},
+    {"fpnotfinite", 3, 2, 0, "T4NB §4 2 + pfix", 'M'},
+    {"fprev", 2, 2, 0, "T4NB §4 1 + pfix", 'M'},
+    {"fpdup", 2, 2, 0, "T4NB §4 1 + pfix", 'M'},
+    {"fpint", 6, 2, 0, "T4NB §4 5 + pfix", 'M'},
+    {"fprtoi32", 8, 2, 0, "T4NB §4 7 + pfix", 'M'},
+    {"fpi32tor32", 9, 2, 1, "T4NB §4 8 + pfix (loads the INT32 from memory)", 'M'},
+    {"fpi32tor64", 9, 2, 1, "T4NB §4 8 + pfix (loads the INT32 from memory)", 'M'},
+    {"fpchkerr", 2, 2, 0, "T4NB §4 1 + pfix", 'M'},
+    {"fpentry", 2, 2, 0, "T4NB §4 1 + pfix (opr #AB)", 'M'},
+    {"fpuabs", 2, 0, 0, "T4NB §4 (selector op: + ldc + fpentry)", 'M'},
+    {"fpur32tor64", 3, 0, 0, "T4NB §4 (selector op)", 'M'},
+    {"fpur64tor32", 6, 0, 0, "T4NB §4 (selector op)", 'M'},
+    {"fpumulby2", 6, 0, 0, "T4NB §4 (selector op)", 'M'},
+    {"fpudivby2", 6, 0, 0, "T4NB §4 (selector op)", 'M'},
+}};
+
+constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std::size_t>(i)]; }
+
+// Numbers that are not instruction times.
+struct Fact {
+  std::string_view name;
+  std::int64_t value;
+  std::string_view unit;
+  std::string_view source;
+  char confidence;
+};
+
+namespace facts {
+inline constexpr std::int64_t clock_in_khz = 5'000;           // §0 [T805DS-feat]
+inline constexpr std::int64_t timer0_tick_ns = 1'000;         // §5 [T4NB], [ED-pc]
+inline constexpr std::int64_t timer1_tick_ns = 64'000;        // §5 [T4NB], [NC-tem]
+inline constexpr std::int64_t timeslice_ns = 1'024'000;       // §5: 5120 ClockIn cycles [T4NB], [UZ-703]
+inline constexpr std::int64_t timeslice_ticks_to_yield = 2;   // §9: descheduled at a j/lend after 2 ticks
+inline constexpr std::int64_t preempt_latency_cycles = 19;    // §5: interrupt latency typ 19 [T4NB]
+inline constexpr std::int64_t onchip_bytes = 4096;            // §0 [DZ-memloc]
+inline constexpr std::int64_t external_min_cycles = 3;        // §3: one word per 3 cycles [T805DS-feat]
+inline constexpr std::int64_t link_data_bits = 11;            // §6: start, 1, 8 data, stop [DZ-links]
+inline constexpr std::int64_t link_ack_bits = 2;              // §6 [DZ-links]
+// §6: a T8 answers a data start bit with an ack after ~5-6 bit times [UZ-661]; with an
+// overlapped ack the next byte follows at once, so a one-way stream is ~11.5 bit times a byte
+// at 20 Mbit/s (Table 8.1: 1740 KB/s). Expressed in half bit times to stay integral.
+inline constexpr std::int64_t link_ack_delay_half_bits = 11;  // 5.5 bit times after the start bit
+inline constexpr std::int64_t link_byte_gap_half_bits = 1;    // 0.5 bit between back-to-back bytes
+}  // namespace facts
+
+inline constexpr std::array<Fact, 14> kFacts = {{
+    {"ClockIn", facts::clock_in_khz, "kHz", "§0 [T805DS-feat]", 'H'},
+    {"timer 0 tick (high priority)", facts::timer0_tick_ns, "ns", "§5 [T4NB], [ED-pc]", 'H'},
+    {"timer 1 tick (low priority)", facts::timer1_tick_ns, "ns", "§5 [T4NB], [NC-tem]", 'H'},
+    {"timeslice period", facts::timeslice_ns, "ns", "§5 5120 ClockIn cycles [T4NB], [UZ-703]", 'H'},
+    {"timeslice ticks before a j/lend deschedules", facts::timeslice_ticks_to_yield, "ticks", "§5/§9 [ED-pc], [UZ-703]", 'M'},
+    {"preemption latency (high over low)", facts::preempt_latency_cycles, "cycles", "§5 interrupt latency typ [T4NB]", 'M'},
+    {"on-chip RAM", facts::onchip_bytes, "bytes", "§0 [DZ-memloc]", 'M'},
+    {"external memory cycle, minimum", facts::external_min_cycles, "cycles", "§3 [T805DS-feat], [T400DS-feat]", 'M'},
+    {"link data packet", facts::link_data_bits, "bit times", "§6 [DZ-links], [MAME-link]", 'H'},
+    {"link acknowledge packet", facts::link_ack_bits, "bit times", "§6 [DZ-links], [MAME-link]", 'H'},
+    {"ack sent after data start bit", facts::link_ack_delay_half_bits, "half bit times", "§6 [UZ-661] ~5-6 bit times", 'M'},
+    {"gap between back-to-back data bytes", facts::link_byte_gap_half_bits, "half bit times", "§6 derived from Table 8.1 (11.5 bit times/byte @20)", 'M'},
+    {"speed grades", 0, "MHz", "§0 [T400DS-p8]: 17.5 20 22.5 25 30 35", 'H'},
+    {"link speeds", 0, "Mbit/s", "§6 [DZ-links]: 5 10 20", 'H'},
+}};
+
+// Number of pfix/nfix bytes needed to encode operand n (t800-timing.md §1: each extra 4 bits of
+// operand costs one prefix, one cycle).
+constexpr int prefix_bytes(std::int64_t n) {
+  int count = 0;
+  if (n >= 0) {
+    while (n > 15) {
+      n >>= 4;
+      ++count;
+    }
+  } else {
+    // nfix encodes the complement: operands down to -16 need one nfix, and so on.
+    std::int64_t m = ~n;
+    ++count;
+    while (m > 15) {
+      m >>= 4;
+      ++count;
+    }
+  }
+  return count;
+}
+
+}  // namespace t800emu::t800

@@ -1,0 +1,431 @@
+#pragma once
+// Costed REAL32/REAL64 arithmetic: C++ values that charge, as they compute, the cycles of the
+// instruction sequence an INMOS occam 2 compiler emits for the same expression on a T800
+// (docs/cost-model.md has the rules and their sources):
+//  - a variable is a workspace slot: loading it is `ldlp n; fpldnlsn` (db for REAL64), with a
+//    pfix when n > 15; a constant (VAL) lives in the code's constant table: `ldc k; ldpi; fpldnl`
+//    (0.0 is fpldzero);
+//  - + and * with a variable or constant operand use the fused load-and-operate instructions
+//    (fpldnladd, fpldnlmul); - and / load both operands and use fpsub/fpdiv;
+//  - intermediate results stay on the 3-deep FPU stack and cost no load; operands are evaluated
+//    deepest first (Sethi–Ullman), with fprev when that puts a - or / the wrong way round, and a
+//    spill to a temporary if an expression needs more than three registers;
+//  - an assignment is `ldlp n; fpstnl` followed by fpchkerr in the default error mode.
+// Expressions (Fp) are single-use values on the FPU stack, like the registers they model.
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
+
+#include "emulator/t800/workspace.hpp"
+
+namespace t800emu::t800 {
+
+template <class F>
+struct FpTraits;
+template <>
+struct FpTraits<float> {
+  static constexpr std::uint16_t words = 1;
+  static constexpr Instr load = Instr::fpldnlsn, load_add = Instr::fpldnladdsn, load_mul = Instr::fpldnlmulsn;
+  static constexpr Instr store = Instr::fpstnlsn, zero = Instr::fpldzerosn;
+  static constexpr Instr mul = Instr::fpmulsn, div = Instr::fpdivsn;
+};
+template <>
+struct FpTraits<double> {
+  static constexpr std::uint16_t words = 2;
+  static constexpr Instr load = Instr::fpldnldb, load_add = Instr::fpldnladddb, load_mul = Instr::fpldnlmuldb;
+  static constexpr Instr store = Instr::fpstnldb, zero = Instr::fpldzerodb;
+  static constexpr Instr mul = Instr::fpmuldb, div = Instr::fpdivdb;
+};
+
+// The constant table is addressed relative to the instruction pointer; with a small program the
+// offset needs one pfix (docs/cost-model.md, "constants").
+inline constexpr std::int64_t kConstantTableOffset = 0x40;
+
+enum class BinOp { add, sub, mul, div };
+
+// Where an operand is before the operator uses it.
+template <class F>
+struct Operand {
+  enum class Kind : std::uint8_t { local, by_reference, constant, stack };
+  F value;
+  Kind kind;
+  std::uint16_t slot = 0;   // local: the variable; by_reference: the slot holding its address
+  std::uint8_t depth = 1;   // stack registers needed to compute it
+  bool leaf() const { return kind != Kind::stack; }
+};
+
+template <class F>
+class Fp;
+
+// A REAL32/REAL64 variable in a workspace.
+template <class F>
+class Real {
+ public:
+  Real(Workspace& ws, F initial = F{}) : ws_(&ws), slot_(ws.allocate(FpTraits<F>::words)), value_(initial) {}
+  // A VAL: a compile-time constant with a name. It takes no workspace; expressions of VALs
+  // alone are folded by the compiler and cost nothing.
+  static Real val(Workspace& ws, F value) {
+    Real r(ws, value, 0);
+    r.constant_ = true;
+    return r;
+  }
+  // A VAL REAL64 parameter passed by reference: its address is in `slot`.
+  static Real by_reference(Workspace& ws, F value) {
+    Real r(ws, value, ws.allocate(1));
+    r.by_reference_ = true;
+    return r;
+  }
+  Real(const Real&) = delete;
+  Real(Real&&) = default;
+
+  F value() const { return value_; }
+  std::uint16_t slot() const { return slot_; }
+  Workspace& workspace() const { return *ws_; }
+  bool is_constant() const { return constant_; }
+  Operand<F> operand() const {
+    if (constant_) return {value_, Operand<F>::Kind::constant, 0, 1};
+    return {value_, by_reference_ ? Operand<F>::Kind::by_reference : Operand<F>::Kind::local, slot_, 1};
+  }
+
+  Real& operator=(Fp<F> e);
+  Real& operator=(const Real& other);  // word copies with ldl/stl
+  // Initialise without cost (off-line data present before the timed code runs).
+  void preset(F v) { value_ = v; }
+
+ private:
+  Real(Workspace& ws, F v, std::uint16_t slot) : ws_(&ws), slot_(slot), value_(v) {}
+  Workspace* ws_;
+  std::uint16_t slot_;
+  F value_;
+  bool by_reference_ = false;
+  bool constant_ = false;
+};
+
+// A compile-time constant (occam VAL): folded by the compiler, loaded from the constant table.
+template <class F>
+class Const {
+ public:
+  constexpr explicit Const(F v) : value_(v) {}
+  F value() const { return value_; }
+  Operand<F> operand() const { return {value_, Operand<F>::Kind::constant, 0, 1}; }
+
+ private:
+  F value_;
+};
+
+// A value on the FPU register stack, or a constant the compiler folded.
+template <class F>
+class Fp {
+ public:
+  Fp(Workspace& ws, F v, std::uint8_t depth) : ws_(&ws), value_(v), depth_(depth) {}
+  static Fp folded(Workspace& ws, F v) {
+    Fp e(ws, v, 1);
+    e.folded_ = true;
+    return e;
+  }
+  F value() const { return value_; }
+  std::uint8_t depth() const { return depth_; }
+  bool is_folded() const { return folded_; }
+  Workspace& workspace() const { return *ws_; }
+  Operand<F> operand() const {
+    return {value_, folded_ ? Operand<F>::Kind::constant : Operand<F>::Kind::stack, 0, depth_};
+  }
+
+ private:
+  Workspace* ws_;
+  F value_;
+  std::uint8_t depth_;
+  bool folded_ = false;
+};
+
+namespace detail {
+
+// Address part of a load: what precedes fpldnl / fpldnladd / fpldnlmul.
+template <class F>
+void address(Workspace& ws, const Operand<F>& o) {
+  switch (o.kind) {
+    case Operand<F>::Kind::local: ws.op(Instr::ldlp, o.slot); break;
+    case Operand<F>::Kind::by_reference: ws.op(Instr::ldl, o.slot); break;
+    case Operand<F>::Kind::constant:
+      ws.op(Instr::ldc, kConstantTableOffset);
+      ws.op(Instr::ldpi);
+      break;
+    case Operand<F>::Kind::stack: break;
+  }
+}
+
+template <class F>
+void push(Workspace& ws, const Operand<F>& o) {
+  if (!o.leaf()) return;  // already on the stack
+  if (o.kind == Operand<F>::Kind::constant && o.value == F{0}) {
+    ws.op(FpTraits<F>::zero);
+    return;
+  }
+  address(ws, o);
+  ws.op(FpTraits<F>::load);
+}
+
+template <class F>
+F apply(BinOp op, F a, F b) {
+  switch (op) {
+    case BinOp::add: return a + b;
+    case BinOp::sub: return a - b;
+    case BinOp::mul: return a * b;
+    case BinOp::div: return a / b;
+  }
+  return F{};
+}
+
+template <class F>
+Fp<F> binary(Workspace& ws, Operand<F> a, Operand<F> b, BinOp op) {
+  const F value = apply(op, a.value, b.value);
+  if (a.kind == Operand<F>::Kind::constant && b.kind == Operand<F>::Kind::constant) {
+    return Fp<F>::folded(ws, value);  // constant folding: no code
+  }
+  const bool fusable = op == BinOp::add || op == BinOp::mul;
+  const Instr fused = op == BinOp::add ? FpTraits<F>::load_add : FpTraits<F>::load_mul;
+  if (fusable && b.leaf() && !(b.kind == Operand<F>::Kind::constant && b.value == F{0})) {
+    push(ws, a);
+    address(ws, b);
+    ws.op(fused);
+    return Fp<F>(ws, value, std::max<std::uint8_t>(a.depth, 2));
+  }
+  if (fusable && a.leaf() && !(a.kind == Operand<F>::Kind::constant && a.value == F{0})) {
+    address(ws, a);  // b is on the stack; + and * commute
+    ws.op(fused);
+    return Fp<F>(ws, value, std::max<std::uint8_t>(b.depth, 2));
+  }
+  // Both operands on the stack. Evaluate the deeper one first.
+  const int a_first = std::max<int>(a.depth, b.depth + 1);
+  const int b_first = std::max<int>(b.depth, a.depth + 1);
+  int depth = a_first;
+  if (a_first > 3 && b_first < a_first) {
+    depth = b_first;
+    if (!fusable) ws.op(Instr::fprev);
+  }
+  if (depth > 3) {
+    // Spill one operand to a workspace temporary and reload it.
+    ws.op(Instr::ldlp, ws.size_words());
+    ws.op(FpTraits<F>::store);
+    ws.op(Instr::ldlp, ws.size_words());
+    ws.op(FpTraits<F>::load);
+    depth = 3;
+  }
+  push(ws, a);
+  push(ws, b);
+  switch (op) {
+    case BinOp::add: ws.op(Instr::fpadd); break;
+    case BinOp::sub: ws.op(Instr::fpsub); break;
+    case BinOp::mul: ws.op(FpTraits<F>::mul); break;
+    case BinOp::div: ws.op(FpTraits<F>::div); break;
+  }
+  return Fp<F>(ws, value, static_cast<std::uint8_t>(depth));
+}
+
+template <class T>
+struct IsCosted : std::false_type {};
+template <class F>
+struct IsCosted<Real<F>> : std::true_type { using type = F; };
+template <class F>
+struct IsCosted<Const<F>> : std::true_type { using type = F; };
+template <class F>
+struct IsCosted<Fp<F>> : std::true_type { using type = F; };
+
+template <class T>
+concept CostedValue = IsCosted<std::remove_cvref_t<T>>::value;
+template <class T>
+using FloatOf = typename IsCosted<std::remove_cvref_t<T>>::type;
+
+template <class A, class B>
+Workspace& workspace_of(const A& a, const B& b) {
+  if constexpr (requires { a.workspace(); }) return a.workspace();
+  else return b.workspace();
+}
+
+}  // namespace detail
+
+// Operators between any two costed values of the same precision (at least one not a Const).
+#define T800EMU_COSTED_OPERATOR(sym, kind)                                                    \
+  template <detail::CostedValue A, detail::CostedValue B>                                     \
+    requires std::is_same_v<detail::FloatOf<A>, detail::FloatOf<B>>                           \
+  Fp<detail::FloatOf<A>> operator sym(const A& a, const B& b) {                               \
+    return detail::binary(detail::workspace_of(a, b), a.operand(), b.operand(), BinOp::kind); \
+  }
+T800EMU_COSTED_OPERATOR(+, add)
+T800EMU_COSTED_OPERATOR(-, sub)
+T800EMU_COSTED_OPERATOR(*, mul)
+T800EMU_COSTED_OPERATOR(/, div)
+#undef T800EMU_COSTED_OPERATOR
+
+// Loads a value onto the FPU stack (what a RESULT or a function argument evaluation does).
+template <class F>
+Fp<F> load(const Real<F>& r) {
+  detail::push(r.workspace(), r.operand());
+  return Fp<F>(r.workspace(), r.value(), 1);
+}
+template <class F>
+Fp<F> load(Workspace& ws, Const<F> c) {
+  detail::push(ws, c.operand());
+  return Fp<F>(ws, c.value(), 1);
+}
+template <class F>
+Fp<F> load(Fp<F> e) { return e; }
+
+// Unary minus: the T800 has no negate; the compiler subtracts from zero.
+template <detail::CostedValue A>
+Fp<detail::FloatOf<A>> operator-(const A& a) {
+  using F = detail::FloatOf<A>;
+  Workspace& ws = a.workspace();
+  if (a.operand().kind == Operand<F>::Kind::constant) return Fp<F>::folded(ws, -a.value());
+  ws.op(FpTraits<F>::zero);
+  detail::push(ws, a.operand());
+  ws.op(Instr::fpsub);
+  return Fp<F>(ws, -a.value(), static_cast<std::uint8_t>(std::max<int>(2, a.operand().depth + 1)));
+}
+
+template <class F>
+void assign_constant(Real<F>& x, F value);
+
+template <class F>
+Real<F>& Real<F>::operator=(Fp<F> e) {
+  if (e.is_folded()) {
+    assign_constant(*this, e.value());
+    return *this;
+  }
+  ws_->op(Instr::ldlp, slot_);
+  ws_->op(FpTraits<F>::store);
+  if (ws_->error_checks()) ws_->op(Instr::fpchkerr);
+  value_ = e.value();
+  return *this;
+}
+
+template <class F>
+Real<F>& Real<F>::operator=(const Real<F>& other) {
+  for (std::uint16_t w = 0; w < FpTraits<F>::words; ++w) {
+    ws_->op(Instr::ldl, other.slot_ + w);
+    ws_->op(Instr::stl, slot_ + w);
+  }
+  value_ = other.value_;
+  return *this;
+}
+
+using Real32 = Real<float>;
+using Real64 = Real<double>;
+
+}  // namespace t800emu::t800
+
+namespace t800emu::t800 {
+
+// An INT32 variable in a workspace; integer code is costed instruction by instruction by its
+// callers (the maths library), next to the occam line it stands for.
+class Int32 {
+ public:
+  Int32(Workspace& ws, std::int32_t initial = 0) : ws_(&ws), slot_(ws.allocate(1)), value_(initial) {}
+  std::int32_t value() const { return value_; }
+  void set(std::int32_t v) { value_ = v; }
+  std::uint16_t slot() const { return slot_; }
+  void load() const { ws_->op(Instr::ldl, slot_); }
+  void store(std::int32_t v) {
+    ws_->op(Instr::stl, slot_);
+    value_ = v;
+  }
+
+ private:
+  Workspace* ws_;
+  std::uint16_t slot_;
+  std::int32_t value_;
+};
+
+// ABS (x): fpuabs, a selector-sequence op.
+template <detail::CostedValue A>
+Fp<detail::FloatOf<A>> abs(const A& a) {
+  using F = detail::FloatOf<A>;
+  Workspace& ws = a.workspace();
+  detail::push(ws, a.operand());
+  ws.fpu_selector(Instr::fpuabs);
+  return Fp<F>(ws, a.value() < 0 ? -a.value() : a.value(), a.operand().depth);
+}
+
+// a > b, leaving the truth value in the integer A register for a following cj: fpgt.
+template <detail::CostedValue A, detail::CostedValue B>
+bool greater(Workspace& ws, const A& a, const B& b) {
+  const auto oa = a.operand();
+  const auto ob = b.operand();
+  detail::push(ws, oa);
+  detail::push(ws, ob);
+  ws.op(Instr::fpgt);
+  return oa.value > ob.value;
+}
+
+// REAL64 x for a REAL32 x: fpur32tor64 (exact).
+template <detail::CostedValue A>
+  requires std::is_same_v<detail::FloatOf<A>, float>
+Fp<double> to_real64(const A& a) {
+  Workspace& ws = a.workspace();
+  detail::push(ws, a.operand());
+  ws.fpu_selector(Instr::fpur32tor64);
+  return Fp<double>(ws, static_cast<double>(a.value()), a.operand().depth);
+}
+
+// REAL32 ROUND x for a REAL64 x: fpur64tor32.
+inline Fp<float> round_to_real32(Fp<double> e) {
+  Workspace& ws = e.workspace();
+  ws.fpu_selector(Instr::fpur64tor32);
+  return Fp<float>(ws, static_cast<float>(e.value()), e.depth());
+}
+
+// N := INT32 ROUND x: fprtoi32 (round to nearest, check range), then ldlp N; fpstnli32.
+template <class F>
+void round_to_int32(Fp<F> e, Int32& n) {
+  Workspace& ws = e.workspace();
+  ws.op(Instr::fprtoi32);
+  ws.op(Instr::ldlp, n.slot());
+  ws.op(Instr::fpstnli32);
+  n.set(static_cast<std::int32_t>(std::nearbyint(e.value())));
+}
+
+// REAL64 ROUND n / REAL32 ROUND n for an INT32 variable: ldlp n; fpi32tor64 (or tor32).
+template <class F>
+Fp<F> round_from_int32(Workspace& ws, const Int32& n) {
+  ws.op(Instr::ldlp, n.slot());
+  ws.op(std::is_same_v<F, double> ? Instr::fpi32tor64 : Instr::fpi32tor32);
+  return Fp<F>(ws, static_cast<F>(n.value()), 1);
+}
+
+// DDIVBY2 x: fpudivby2.
+template <class F>
+Fp<F> divide_by_2(Fp<F> e) {
+  e.workspace().fpu_selector(Instr::fpudivby2);
+  return Fp<F>(e.workspace(), e.value() / 2, e.depth());
+}
+
+// NOTFINITE (x): fpnotfinite; ISNAN (x): fpnan.
+template <detail::CostedValue A>
+bool not_finite(const A& a) {
+  Workspace& ws = a.workspace();
+  detail::push(ws, a.operand());
+  ws.op(Instr::fpnotfinite);
+  return !std::isfinite(a.value());
+}
+
+// x := constant, as the compiler does it: the bit pattern through the integer registers
+// (ldc with its prefixes; stl) per word.
+template <class F>
+void assign_constant(Real<F>& x, F value) {
+  Workspace& ws = x.workspace();
+  if constexpr (std::is_same_v<F, float>) {
+    ws.op(Instr::ldc, std::bit_cast<std::int32_t>(value));
+    ws.op(Instr::stl, x.slot());
+  } else {
+    const auto bits = std::bit_cast<std::uint64_t>(value);
+    ws.op(Instr::ldc, static_cast<std::int32_t>(bits & 0xffffffffu));
+    ws.op(Instr::stl, x.slot());
+    ws.op(Instr::ldc, static_cast<std::int32_t>(bits >> 32));
+    ws.op(Instr::stl, x.slot() + 1);
+  }
+  x.preset(value);
+}
+
+}  // namespace t800emu::t800

@@ -1,0 +1,286 @@
+#include "emulator/t800/processor.hpp"
+
+#include <algorithm>
+
+#include "emulator/t800/cost_table.hpp"
+
+namespace t800emu::t800 {
+
+namespace {
+constexpr int index_of(Priority p) { return p == Priority::high ? 0 : 1; }
+std::uint32_t cyc(Instr i) { return info(i).cycles; }
+std::uint32_t words(std::uint32_t bytes) { return (bytes + 3) / 4; }
+}  // namespace
+
+Processor::Processor(sim::Kernel& k, std::string name, Clock clock, MemoryConfig memory)
+    : kernel_(k), name_(std::move(name)), clock_(clock), memory_(memory) {}
+
+Processor::~Processor() = default;
+
+Process& Processor::create(std::string name, Priority pri) {
+  auto p = std::make_unique<Process>(std::move(name), pri, *this);
+  std::uint32_t slot;
+  if (!free_slots_.empty()) {
+    slot = free_slots_.back();
+    free_slots_.pop_back();
+  } else {
+    slot = static_cast<std::uint32_t>(slots_.size());
+    slots_.emplace_back();
+  }
+  p->slot = slot;
+  slots_[slot] = std::move(p);
+  return *slots_[slot];
+}
+
+void Processor::start(Process& p, sim::Task body) {
+  kernel_.spawn(occam::run_process(p, std::move(body)), name_ + ":" + p.name());
+}
+
+Process& Processor::run(std::string name, Priority pri, sim::Task body) {
+  Process& p = create(std::move(name), pri);
+  start(p, std::move(body));
+  return p;
+}
+
+std::vector<const Process*> Processor::processes() const {
+  std::vector<const Process*> out;
+  for (const auto& s : slots_) {
+    if (s) out.push_back(s.get());
+  }
+  std::sort(out.begin(), out.end(), [](const Process* a, const Process* b) { return a->slot < b->slot; });
+  return out;
+}
+
+// --- the CPU ---------------------------------------------------------------------------------
+
+void Processor::start_burst(Process& p) {
+  const std::uint64_t cycles = p.take_pending();
+  p.busy_cycles += cycles;
+  in_burst_ = true;
+  burst_start_ = kernel_.now();
+  burst_end_ = burst_start_ + clock_.cycles(cycles);
+  schedule_burst_end();
+}
+
+// The burst ends when its cycles are spent, or earlier at the timeslice deadline if another
+// low-priority process is waiting (t800-timing.md §5: timesliced at a j/lend after 1-2 periods;
+// the lazy scheme treats the deadline itself as that jump: docs/cost-model.md).
+void Processor::schedule_burst_end() {
+  sim::Time end = burst_end_;
+  if (current_->priority() == Priority::low && !ready_[1].empty()) {
+    end = std::min(end, std::max(timeslice_deadline_, kernel_.now()));
+  }
+  ++burst_epoch_;
+  kernel_.call_at(end, &on_burst_end, this, 0, sim::Guard{&burst_epoch_, burst_epoch_});
+}
+
+void Processor::account_burst() {
+  busy_[index_of(current_->priority())] += kernel_.now() - burst_start_;
+  in_burst_ = false;
+}
+
+void Processor::on_burst_end(void* self, std::uint64_t) {
+  auto& cpu = *static_cast<Processor*>(self);
+  Process& p = *cpu.current_;
+  cpu.account_burst();
+  const sim::Time now = cpu.kernel_.now();
+  if (now < cpu.burst_end_) {
+    // Timesliced: to the back of the low-priority queue with what is left of the burst.
+    const std::uint64_t left = cpu.clock_.cycles_in(cpu.burst_end_ - now);
+    p.busy_cycles -= left;
+    p.set_pending(p.pending() + left);
+    p.set_wait_state({occam::WaitState::Kind::ready, {}});
+    cpu.ready_[1].push_back(&p);
+    cpu.current_ = nullptr;
+    ++cpu.timeslices_;
+    cpu.dispatch_next();
+    return;
+  }
+  p.resume_point().resume();
+}
+
+void Processor::interrupt_current() {
+  Process& lo = *current_;
+  if (in_burst_) {
+    ++burst_epoch_;  // cancel its burst end
+    account_burst();
+    const sim::Time now = kernel_.now();
+    const std::uint64_t left = burst_end_ > now ? clock_.cycles_in(burst_end_ - now) : 0;
+    lo.busy_cycles -= left;
+    lo.set_pending(lo.pending() + left);
+  }
+  lo.set_wait_state({occam::WaitState::Kind::ready, {}});
+  interrupted_ = &lo;
+  current_ = nullptr;
+  ++preemptions_;
+}
+
+void Processor::dispatch(Process& p, std::uint64_t latency_cycles) {
+  current_ = &p;
+  p.set_wait_state({occam::WaitState::Kind::running, {}});
+  if (p.priority() == Priority::low) {
+    // The deadline is the second timeslice tick after the process took the CPU.
+    const std::int64_t period = facts::timeslice_ns * 1000;
+    const std::int64_t now = kernel_.now().ps();
+    timeslice_deadline_ = sim::Time::at(sim::Duration::ps(
+        (now / period + facts::timeslice_ticks_to_yield) * period));
+  }
+  p.charge(latency_cycles);
+  start_burst(p);
+}
+
+void Processor::dispatch_next() {
+  if (!ready_[0].empty()) {
+    Process* p = ready_[0].front();
+    ready_[0].pop_front();
+    dispatch(*p, interrupted_ != nullptr ? facts::preempt_latency_cycles : 0);
+  } else if (interrupted_ != nullptr) {
+    dispatch(*std::exchange(interrupted_, nullptr), 0);
+  } else if (!ready_[1].empty()) {
+    Process* p = ready_[1].front();
+    ready_[1].pop_front();
+    dispatch(*p, 0);
+  }
+}
+
+// --- occam::Scheduler -------------------------------------------------------------------------
+
+void Processor::spend(Process& p, std::coroutine_handle<> h) {
+  p.set_resume_point(h);
+  if (p.yield_requested()) {
+    // A high-priority process became ready while p (low) was running its code.
+    p.request_yield(false);
+    interrupt_current();
+    dispatch_next();
+    return;
+  }
+  if (p.priority() == Priority::low && !ready_[1].empty() && kernel_.now() >= timeslice_deadline_) {
+    p.set_wait_state({occam::WaitState::Kind::ready, {}});
+    ready_[1].push_back(&p);
+    current_ = nullptr;
+    ++timeslices_;
+    dispatch_next();
+    return;
+  }
+  start_burst(p);
+}
+
+bool Processor::spend_now(Process& p) {
+  if (current_ != &p || in_burst_) return false;
+  if (p.priority() == Priority::low && !ready_[1].empty()) return false;  // may be timesliced
+  const std::uint64_t cycles = p.pending();
+  const sim::Time start = kernel_.now();
+  const sim::Duration d = clock_.cycles(cycles);
+  if (!kernel_.try_advance(start + d)) return false;
+  p.take_pending();
+  p.busy_cycles += cycles;
+  busy_[index_of(p.priority())] += d;
+  return true;
+}
+
+void Processor::block(Process& p, std::coroutine_handle<> h) {
+  p.set_resume_point(h);
+  p.request_yield(false);
+  current_ = nullptr;
+  dispatch_next();
+}
+
+void Processor::make_ready(Process& p) {
+  p.set_wait_state({occam::WaitState::Kind::ready, {}});
+  if (current_ == nullptr) {
+    dispatch(p, 0);
+    return;
+  }
+  if (p.priority() == Priority::high && current_->priority() == Priority::low) {
+    if (in_burst_) {
+      interrupt_current();
+      dispatch(p, facts::preempt_latency_cycles);
+    } else {
+      // The low-priority process is executing its code at this instant: it gives way at its
+      // next point of spending, with its pending cycles kept.
+      current_->request_yield(true);
+      ready_[0].push_back(&p);
+    }
+    return;
+  }
+  const bool first_low_waiter = p.priority() == Priority::low && ready_[1].empty();
+  ready_[index_of(p.priority())].push_back(&p);
+  if (first_low_waiter && in_burst_ && current_->priority() == Priority::low) {
+    // Someone now waits for the CPU: the running burst may have to end at the timeslice.
+    ++burst_epoch_;
+    schedule_burst_end();
+  }
+}
+
+void Processor::terminate(Process& p) {
+  const std::uint32_t slot = p.slot;
+  current_ = nullptr;
+  slots_[slot].reset();
+  free_slots_.push_back(slot);
+  dispatch_next();
+}
+
+std::uint32_t Processor::timer(Priority pri) const {
+  const std::int64_t tick_ps = (pri == Priority::high ? facts::timer0_tick_ns : facts::timer1_tick_ns) * 1000;
+  return static_cast<std::uint32_t>(static_cast<std::uint64_t>(kernel_.now().ps() / tick_ps));
+}
+
+sim::Time Processor::time_after(Priority pri, std::uint32_t t) const {
+  const std::int64_t tick_ps = (pri == Priority::high ? facts::timer0_tick_ns : facts::timer1_tick_ns) * 1000;
+  const std::int64_t now_ticks = kernel_.now().ps() / tick_ps;
+  // The first clock value AFTER t is t + 1; find it at or after now, modulo 2^32.
+  const auto delta = static_cast<std::int32_t>(t + 1 - static_cast<std::uint32_t>(now_ticks));
+  if (delta <= 0) return kernel_.now();
+  return sim::Time::at(sim::Duration::ps((now_ticks + delta) * tick_ps));
+}
+
+void Processor::wake_at(sim::Time t, Process& p) {
+  ++p.wake_epoch;
+  const std::uint64_t arg = (static_cast<std::uint64_t>(p.slot) << 32) | p.wake_epoch;
+  kernel_.call_at(t, &on_wake, this, arg);
+}
+
+void Processor::cancel_wake(Process& p) { ++p.wake_epoch; }
+
+void Processor::on_wake(void* self, std::uint64_t arg) {
+  auto& cpu = *static_cast<Processor*>(self);
+  const auto slot = static_cast<std::uint32_t>(arg >> 32);
+  const auto epoch = static_cast<std::uint32_t>(arg);
+  if (slot >= cpu.slots_.size() || !cpu.slots_[slot]) return;
+  Process& p = *cpu.slots_[slot];
+  const auto kind = p.wait_state().kind;
+  if (p.wake_epoch != epoch) return;
+  if (kind != occam::WaitState::Kind::timer && kind != occam::WaitState::Kind::alt) return;
+  cpu.make_ready(p);
+}
+
+// Instruction sequences for the occam primitives (docs/cost-model.md, "channels, ALT, PAR").
+std::uint32_t Processor::cycles(occam::Operation op, std::uint32_t bytes) const {
+  using occam::Operation;
+  const std::uint32_t setup = cyc(Instr::ldlp) + cyc(Instr::ldl) + cyc(Instr::ldc) + prefix_bytes(bytes);
+  switch (op) {
+    case Operation::output:
+      if (bytes == 4) return 2 * cyc(Instr::ldl) + cyc(Instr::outword);
+      return setup + cyc(Instr::out_base) + 2 * words(bytes);
+    case Operation::input: return setup + cyc(Instr::in_base) + 2 * words(bytes);
+    case Operation::alt_start: return cyc(Instr::alt);
+    case Operation::enable_channel_ready: return cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::enbc_ready);
+    case Operation::enable_channel_not_ready: return cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::enbc_not_ready);
+    case Operation::enable_timer: return cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::enbt);
+    case Operation::enable_skip: return cyc(Instr::ldc) + cyc(Instr::enbs);
+    case Operation::alt_wait_ready: return cyc(Instr::altwt_ready);
+    case Operation::alt_wait_block: return cyc(Instr::altwt_wait);
+    case Operation::disable_channel: return 2 * cyc(Instr::ldc) + cyc(Instr::ldl) + cyc(Instr::disc);
+    case Operation::disable_timer: return 2 * cyc(Instr::ldc) + cyc(Instr::ldl) + cyc(Instr::dist);
+    case Operation::disable_skip: return 2 * cyc(Instr::ldc) + cyc(Instr::diss);
+    case Operation::alt_end: return cyc(Instr::altend);
+    case Operation::timer_read: return cyc(Instr::ldtimer) + cyc(Instr::stl);
+    case Operation::timer_wait_past: return cyc(Instr::ldl) + cyc(Instr::tin_past);
+    case Operation::timer_wait_block: return cyc(Instr::ldl) + cyc(Instr::tin_wait);
+    case Operation::start_process: return cyc(Instr::ldc) + cyc(Instr::ldlp) + cyc(Instr::startp);
+    case Operation::end_process: return cyc(Instr::ldlp) + cyc(Instr::endp);
+  }
+  return 0;
+}
+
+}  // namespace t800emu::t800

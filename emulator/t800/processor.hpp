@@ -1,0 +1,92 @@
+#pragma once
+// The T800 process scheduler (t800-timing.md §5, §8): two run queues (high and low priority), a
+// high-priority process preempting a low-priority one, low-priority timeslicing, timer 0 and
+// timer 1 with their queues. CPU time is spent in bursts: a process charges cycles as its costed
+// code runs and spends them at the next point where time matters (mame's execute_run budget,
+// without an event per instruction). A burst interrupted by a high-priority process keeps its
+// remaining cycles and resumes first when no high-priority work is left (the T800 saves one
+// interrupted low-priority process, databook §1.4).
+#include <coroutine>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "emulator/occam/process.hpp"
+#include "emulator/sim/kernel.hpp"
+#include "emulator/t800/clock.hpp"
+#include "emulator/t800/memory.hpp"
+
+namespace t800emu::t800 {
+
+using occam::Priority;
+using occam::Process;
+
+class Processor final : public occam::Scheduler {
+ public:
+  Processor(sim::Kernel& k, std::string name, Clock clock, MemoryConfig memory = {});
+  ~Processor() override;
+
+  sim::Kernel& kernel() override { return kernel_; }
+  const std::string& name() const override { return name_; }
+  const Clock& clock() const { return clock_; }
+  const MemoryConfig& memory() const { return memory_; }
+
+  Process& create(std::string name, Priority pri) override;
+  void start(Process& p, sim::Task body) override;
+  // create + start in one.
+  Process& run(std::string name, Priority pri, sim::Task body);
+
+  void spend(Process& p, std::coroutine_handle<> h) override;
+  bool spend_now(Process& p) override;
+  void block(Process& p, std::coroutine_handle<> h) override;
+  void make_ready(Process& p) override;
+  void terminate(Process& p) override;
+  std::uint32_t timer(Priority pri) const override;
+  sim::Time time_after(Priority pri, std::uint32_t t) const override;
+  std::uint32_t cycles(occam::Operation op, std::uint32_t bytes = 0) const override;
+  void wake_at(sim::Time t, Process& p) override;
+  void cancel_wake(Process& p) override;
+
+  // Observations for reports.
+  sim::Duration busy(Priority pri) const { return busy_[pri == Priority::high ? 0 : 1]; }
+  sim::Duration busy() const { return busy_[0] + busy_[1]; }
+  std::uint64_t preemptions() const { return preemptions_; }
+  std::uint64_t timeslices() const { return timeslices_; }
+  // Live processes (not yet ended), in creation order.
+  std::vector<const Process*> processes() const;
+
+ private:
+  static void on_burst_end(void* self, std::uint64_t);
+  static void on_wake(void* self, std::uint64_t arg);
+
+  void dispatch(Process& p, std::uint64_t latency_cycles);
+  void dispatch_next();
+  void start_burst(Process& p);
+  void schedule_burst_end();
+  void interrupt_current();  // a high-priority process takes the CPU from a low-priority one
+  void account_burst();
+
+  sim::Kernel& kernel_;
+  std::string name_;
+  Clock clock_;
+  MemoryConfig memory_;
+
+  std::vector<std::unique_ptr<Process>> slots_;
+  std::vector<std::uint32_t> free_slots_;
+
+  Process* current_ = nullptr;      // holds the CPU (running its code, or spending a burst)
+  Process* interrupted_ = nullptr;  // the low-priority process a high one preempted
+  std::deque<Process*> ready_[2];   // [0] high, [1] low
+  bool in_burst_ = false;
+  sim::Time burst_start_, burst_end_;
+  std::uint64_t burst_epoch_ = 0;   // guards the pending burst-end event
+  sim::Time timeslice_deadline_;    // when the current low-priority process must yield
+
+  sim::Duration busy_[2];
+  std::uint64_t preemptions_ = 0;
+  std::uint64_t timeslices_ = 0;
+};
+
+}  // namespace t800emu::t800

@@ -1,0 +1,46 @@
+#pragma once
+// What the controller observes about itself, period by period, aggregated so that memory stays
+// flat however long the run: per level the timer-0 ticks (as the paper measured) and the exact
+// emulated time, per period the latency from sample to torque and deadline misses, and a hash
+// of every torque's bits (so two mappings can be checked to compute the same torques).
+#include <array>
+#include <cstdint>
+#include <limits>
+
+#include "emulator/sim/time.hpp"
+
+namespace t800emu::kernels {
+
+struct LevelStats {
+  std::uint64_t ticks_sum = 0;
+  std::uint32_t ticks_min = std::numeric_limits<std::uint32_t>::max();
+  std::uint32_t ticks_max = 0;
+  sim::Duration exact_sum;
+  void add(std::uint32_t ticks, sim::Duration exact) {
+    ticks_sum += ticks;
+    ticks_min = ticks < ticks_min ? ticks : ticks_min;
+    ticks_max = ticks > ticks_max ? ticks : ticks_max;
+    exact_sum += exact;
+  }
+};
+
+struct ControlRecord {
+  std::array<LevelStats, 4> levels;
+  std::uint64_t periods = 0;
+  std::uint64_t deadline_misses = 0;
+  sim::Duration latency_worst;
+  sim::Duration latency_sum;
+  std::uint64_t torque_hash = 14695981039346656037ull;  // FNV-1a over the torques' bytes
+  std::array<double, 2> last_torques{0, 0};
+  double worst_tracking_error = 0;  // rad, |q - q_d| over the run (planning-level quality)
+
+  void add_torques(const void* bytes, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(bytes);
+    for (std::size_t i = 0; i < n; ++i) {
+      torque_hash ^= b[i];
+      torque_hash *= 1099511628211ull;
+    }
+  }
+};
+
+}  // namespace t800emu::kernels

@@ -1,0 +1,28 @@
+#pragma once
+// The INMOS occam maths library functions the kernels use (snglmath.lib SIN/COS, dblmath.lib
+// DSIN/DCOS; KRoC modules/inmoslibs/libsrc/maths, V1.1 27/03/90), transliterated line by line
+// into costed arithmetic, so that their cycle cost is derived from the library's own
+// algorithm (t800-timing.md §7) and their values are the library's values.
+#include "emulator/t800/costed.hpp"
+
+namespace t800emu::kernels {
+
+using t800::Fp;
+using t800::Real32;
+using t800::Real64;
+using t800::Workspace;
+
+// REAL32 FUNCTION SIN/COS (VAL REAL32 X): the argument is passed by value in a word.
+Fp<float> SIN(Workspace& caller, const Real32& x);
+Fp<float> COS(Workspace& caller, const Real32& x);
+// An expression argument is first stored to a temporary of the caller.
+Fp<float> SIN(Workspace& caller, Fp<float> x);
+Fp<float> COS(Workspace& caller, Fp<float> x);
+
+// REAL64 FUNCTION DSIN/DCOS (VAL REAL64 X): passed by reference.
+Fp<double> DSIN(Workspace& caller, const Real64& x);
+Fp<double> DCOS(Workspace& caller, const Real64& x);
+Fp<double> DSIN(Workspace& caller, Fp<double> x);
+Fp<double> DCOS(Workspace& caller, Fp<double> x);
+
+}  // namespace t800emu::kernels

@@ -1,0 +1,10 @@
+# The embedded default case study is topologies/single.top, compiled in.
+file(READ ${PROJECT_SOURCE_DIR}/topologies/single.top T800EMU_SINGLE_TOP)
+configure_file(app/default_topology.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_topology.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/topologies/single.top)
+
+add_library(t800emu_app STATIC app/run.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_topology.cpp)
+target_link_libraries(t800emu_app PUBLIC t800emu_kernels t800emu_report)
+
+add_executable(t800emu t800emu.cpp)
+target_link_libraries(t800emu PRIVATE t800emu_app Boost::program_options)

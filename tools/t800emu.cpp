@@ -1,0 +1,181 @@
+// t800emu: the command line. Argument parsing only; the work is in tools/app and the library.
+// Exit codes (docs/reliability.md): 0 success, 1 emulation error (deadlock, a process failed,
+// time bound reached), 2 usage or input error.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+#include <fmt/format.h>
+
+#include "emulator/net/topology.hpp"
+#include "emulator/report/run_summary.hpp"
+#include "emulator/t800/cost_table.hpp"
+#include "tools/app/run.hpp"
+
+namespace po = boost::program_options;
+using namespace t800emu;
+
+namespace {
+
+constexpr int kOk = 0, kEmulationError = 1, kUsageError = 2;
+
+const char* kUsage = R"(usage: t800emu [run] [TOPOLOGY] [options]
+       t800emu costs
+       t800emu --help | --version
+
+With no topology, runs the embedded default: the paper's case study (topologies/single.top),
+the 2-DOF inverse-dynamics controller on one T800-20 with on-chip RAM, 1 ms period.
+
+  run TOPOLOGY   emulate the network a topology file describes and report its timings
+  costs          print the T800 cost table (every cycle count and its source)
+
+Options)";
+
+// Writes the whole text to path, or nothing: a temporary file in the same folder, then rename.
+bool write_whole(const std::string& path, const std::string& text, std::string& error) {
+  const std::filesystem::path target(path);
+  std::filesystem::path tmp = target;
+  tmp += ".t800emu-tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      error = fmt::format("cannot write {}: cannot create {}", path, tmp.string());
+      return false;
+    }
+    out << text;
+    out.flush();
+    if (!out) {
+      error = fmt::format("cannot write {}", path);
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      return false;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, target, ec);
+  if (ec) {
+    error = fmt::format("cannot write {}: {}", path, ec.message());
+    std::filesystem::remove(tmp, ec);
+    return false;
+  }
+  return true;
+}
+
+std::string cost_table_text() {
+  std::string out = "instruction            cycles  bytes  source (confidence)\n";
+  for (const auto& i : t800::kInstructions) {
+    out += fmt::format("{:<22} {:>6}  {:>5}  {} ({})\n", i.name, i.cycles, i.code_bytes, i.source, i.confidence);
+  }
+  out += "\nfact                                          value  unit            source (confidence)\n";
+  for (const auto& f : t800::kFacts) {
+    out += fmt::format("{:<45} {:>6}  {:<15} {} ({})\n", f.name, f.value, f.unit, f.source, f.confidence);
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  po::options_description opts("Options");
+  opts.add_options()
+      ("help,h", "show this help")
+      ("version", "print the version")
+      ("periods", po::value<std::uint64_t>(), "control periods to emulate (default: the topology's PARAM periods, else 1000)")
+      ("precision", po::value<std::string>(), "REAL32 or REAL64")
+      ("trig", po::value<std::string>(), "once (trigonometric values once, in level 1) or where-written")
+      ("parameters", po::value<std::string>(), "VAL (robot parameters are constants) or variables")
+      ("format", po::value<std::string>()->default_value("text"), "text or json")
+      ("output,o", po::value<std::string>(), "write the report to this file (whole or not at all)")
+      ("max-time", po::value<double>(), "stop the emulation at this many emulated seconds");
+  po::options_description hidden;
+  hidden.add_options()("words", po::value<std::vector<std::string>>(), "command and topology");
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::positional_options_description pos;
+  pos.add("words", -1);
+
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    fmt::print(stderr, "t800emu: error: {}\n(try t800emu --help)\n", e.what());
+    return kUsageError;
+  }
+  if (vm.count("help")) {
+    std::cout << kUsage << ":\n" << opts << "\nExit codes: 0 success, 1 emulation error (deadlock, failure, time bound), 2 usage or input error.\n";
+    return kOk;
+  }
+  if (vm.count("version")) {
+    fmt::print("t800emu {}\n", T800EMU_VERSION);
+    return kOk;
+  }
+
+  std::vector<std::string> words;
+  if (vm.count("words")) words = vm["words"].as<std::vector<std::string>>();
+  std::string command = "run";
+  if (!words.empty() && (words[0] == "run" || words[0] == "costs")) {
+    command = words[0];
+    words.erase(words.begin());
+  }
+  const std::string format = vm["format"].as<std::string>();
+  if (format != "text" && format != "json") {
+    fmt::print(stderr, "t800emu: error: --format '{}' is not known (expected text or json)\n", format);
+    return kUsageError;
+  }
+
+  std::string text;
+  if (command == "costs") {
+    if (!words.empty()) {
+      fmt::print(stderr, "t800emu: error: costs takes no arguments\n");
+      return kUsageError;
+    }
+    text = cost_table_text();
+  } else {
+    if (words.size() > 1) {
+      fmt::print(stderr, "t800emu: error: run takes one topology file, got {}\n", words.size());
+      return kUsageError;
+    }
+    app::RunOptions options;
+    if (vm.count("periods")) options.periods = vm["periods"].as<std::uint64_t>();
+    if (vm.count("precision")) options.precision = vm["precision"].as<std::string>();
+    if (vm.count("trig")) options.trig = vm["trig"].as<std::string>();
+    if (vm.count("parameters")) options.parameters = vm["parameters"].as<std::string>();
+    if (vm.count("max-time")) {
+      const double t = vm["max-time"].as<double>();
+      if (!(t > 0 && t <= 1e5)) {
+        fmt::print(stderr, "t800emu: error: --max-time {} is out of range (expected > 0 and <= 100000 s)\n", t);
+        return kUsageError;
+      }
+      options.max_time_s = t;
+    }
+    try {
+      const net::Topology topology = words.empty()
+                                         ? net::parse_topology(app::default_topology_text(), app::kDefaultTopologyName)
+                                         : net::load_topology(words[0]);
+      const report::RunSummary summary = app::run_topology(topology, options);
+      text = format == "json" ? report::format_json(summary) : report::format_text(summary);
+    } catch (const net::TopologyError& e) {
+      fmt::print(stderr, "{}\n", e.what());
+      return kUsageError;
+    } catch (const app::EmulationError& e) {
+      fmt::print(stderr, "t800emu: {}\n", e.what());
+      return kEmulationError;
+    }
+  }
+
+  if (vm.count("output")) {
+    std::string error;
+    if (!write_whole(vm["output"].as<std::string>(), text, error)) {
+      fmt::print(stderr, "t800emu: error: {}\n", error);
+      return kUsageError;
+    }
+  } else {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+  }
+  return kOk;
+}

@@ -5,34 +5,41 @@
 
 namespace t800emu::kernels {
 
-std::array<double, 2> ArmDynamics::torque(std::array<double, 2> q, std::array<double, 2> qd,
-                                          std::array<double, 2> qdd) const {
-  // Planar arm, joint angles from the horizontal, gravity along -y. Centre of mass of link i at
-  // distance d_i along it, inertia j_i about it; link 2 carries the load (e13)-(e15).
+namespace {
+// H(q), and the bias C(q, qd) qd + g(q), for the planar arm: joint angles from the
+// horizontal, gravity along -y, centre of mass of link i at d_i along it with inertia j_i
+// about it; link 2 carries the load (e13)-(e15). Derived from the Lagrangian independently of
+// the controller's expression-by-expression code.
+struct Terms {
+  double h11, h12, h22, bias1, bias2;
+};
+Terms terms(const RobotParameters& p, std::array<double, 2> q, std::array<double, 2> qd) {
   const double m2 = p.m2(), d2 = p.d2(), j2 = p.j2();
   const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
   const double a = p.m1 * p.d1 * p.d1 + m2 * (p.l1 * p.l1 + d2 * d2) + p.j1 + j2;
   const double b = m2 * p.l1 * d2;
-  const double h11 = a + 2 * b * c2, h12 = m2 * d2 * d2 + j2 + b * c2, h22 = m2 * d2 * d2 + j2;
   // Coriolis/centripetal from the Christoffel symbols of H: only dH/dq2 is non-zero.
   const double k = -b * s2;
-  const double coriolis1 = k * (2 * qd[0] * qd[1] + qd[1] * qd[1]);
-  const double coriolis2 = -k * qd[0] * qd[0];
   const double grav2 = m2 * d2 * p.g * std::cos(q[0] + q[1]);
   const double grav1 = (p.m1 * p.d1 + m2 * p.l1) * p.g * std::cos(q[0]) + grav2;
-  return {h11 * qdd[0] + h12 * qdd[1] + coriolis1 + grav1, h12 * qdd[0] + h22 * qdd[1] + coriolis2 + grav2};
+  return {a + 2 * b * c2, m2 * d2 * d2 + j2 + b * c2, m2 * d2 * d2 + j2,
+          k * (2 * qd[0] * qd[1] + qd[1] * qd[1]) + grav1, -k * qd[0] * qd[0] + grav2};
+}
+}  // namespace
+
+std::array<double, 2> ArmDynamics::torque(std::array<double, 2> q, std::array<double, 2> qd,
+                                          std::array<double, 2> qdd) const {
+  const Terms t = terms(p, q, qd);
+  return {t.h11 * qdd[0] + t.h12 * qdd[1] + t.bias1, t.h12 * qdd[0] + t.h22 * qdd[1] + t.bias2};
 }
 
 std::array<double, 2> ArmDynamics::acceleration(std::array<double, 2> q, std::array<double, 2> qd,
                                                 std::array<double, 2> tau) const {
-  // Solve H qdd = tau - (C qd + g): bias from torque() with qdd = 0, H from unit accelerations.
-  const auto bias = torque(q, qd, {0, 0});
-  const auto col1 = torque(q, qd, {1, 0}), col2 = torque(q, qd, {0, 1});
-  const double h11 = col1[0] - bias[0], h21 = col1[1] - bias[1];
-  const double h12 = col2[0] - bias[0], h22 = col2[1] - bias[1];
-  const double r1 = tau[0] - bias[0], r2 = tau[1] - bias[1];
-  const double det = h11 * h22 - h12 * h21;
-  return {(h22 * r1 - h12 * r2) / det, (h11 * r2 - h21 * r1) / det};
+  // Solve H qdd = tau - (C qd + g).
+  const Terms t = terms(p, q, qd);
+  const double r1 = tau[0] - t.bias1, r2 = tau[1] - t.bias2;
+  const double det = t.h11 * t.h22 - t.h12 * t.h12;
+  return {(t.h22 * r1 - t.h12 * r2) / det, (t.h11 * r2 - t.h12 * r1) / det};
 }
 
 Trajectory::Point Trajectory::at(double t) const {
@@ -47,7 +54,7 @@ Trajectory::Point Trajectory::at(double t) const {
 }
 
 void RobotPlant::step(std::array<double, 2> tau, double dt) {
-  constexpr int kSubsteps = 4;
+  constexpr int kSubsteps = 1;  // omega dt ~ 0.02 for the default gains: one RK4 step is ample
   const double h = dt / kSubsteps;
   using V = std::array<double, 2>;
   auto add = [](V a, V b, double s) { return V{a[0] + s * b[0], a[1] + s * b[1]}; };

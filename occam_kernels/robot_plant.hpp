@@ -32,7 +32,7 @@ struct Trajectory {
 class RobotPlant {
  public:
   RobotPlant(const RobotParameters& p, std::array<double, 2> q0) : dyn_{p}, q_(q0) {}
-  // Integrates over dt with the torque held constant (RK4, 4 substeps).
+  // Integrates over dt with the torque held constant (one RK4 step).
   void step(std::array<double, 2> tau, double dt);
   std::array<double, 2> q() const { return q_; }
   std::array<double, 2> qd() const { return qd_; }

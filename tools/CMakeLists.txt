@@ -8,3 +8,7 @@ target_link_libraries(t800emu_app PUBLIC t800emu_kernels t800emu_report)
 
 add_executable(t800emu t800emu.cpp)
 target_link_libraries(t800emu PRIVATE t800emu_app Boost::program_options)
+
+# Benchmarks are run on purpose, not as tests: cmake --build build/release --target t800emu-bench
+add_executable(t800emu-bench EXCLUDE_FROM_ALL bench.cpp)
+target_link_libraries(t800emu-bench PRIVATE t800emu_app)

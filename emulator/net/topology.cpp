@@ -347,7 +347,9 @@ class StatementParser {
     } else {
       fail_unknown_statement(first);
     }
-    if (peek().kind != TokenKind::end) fail(peek(), fmt::format("unexpected {} after the end of the statement", describe(peek())));
+    if (peek().kind != TokenKind::end) {
+      fail(peek(), fmt::format("unexpected {} after the end of the statement", describe(peek())));
+    }
     return statement;
   }
 
@@ -374,11 +376,13 @@ class StatementParser {
   }
   [[noreturn]] void fail_unknown_statement(const Token& first) const {
     std::string upper(first.text);
-    std::transform(upper.begin(), upper.end(), upper.begin(), [](char c) { return c >= 'a' && c <= 'z' ? c - 'a' + 'A' : c; });
+    std::transform(upper.begin(), upper.end(), upper.begin(),
+                   [](char c) { return c >= 'a' && c <= 'z' ? static_cast<char>(c - 'a' + 'A') : c; });
     if (first.kind == TokenKind::word && contains(statement_keywords, upper)) {
       fail(first, fmt::format("unknown statement {} (keywords are upper case: {})", describe(first), upper));
     }
-    fail(first, fmt::format("unknown statement {} (expected VAL, NODE, CONNECT, PAR, PROGRAM, PLACE or PARAM)", describe(first)));
+    fail(first, fmt::format("unknown statement {} (expected VAL, NODE, CONNECT, PAR, PROGRAM, PLACE or PARAM)",
+                            describe(first)));
   }
 
   void expect_symbol(char c, std::string_view where) {
@@ -430,7 +434,9 @@ class StatementParser {
     while (at_symbol('*') || at_symbol('/') || at_symbol('\\')) {
       const Token& op = next();
       parse_factor(expr, depth);
-      const auto kind = op.text[0] == '*' ? Term::Op::multiply : op.text[0] == '/' ? Term::Op::divide : Term::Op::remainder;
+      const auto kind = op.text[0] == '*'   ? Term::Op::multiply
+                        : op.text[0] == '/' ? Term::Op::divide
+                                            : Term::Op::remainder;
       expr.terms.push_back(Term{kind, op.column, 0, {}});
     }
   }
@@ -491,7 +497,8 @@ class StatementParser {
           fail(speed, fmt::format("expected the processor speed in MHz after SPEED, found {}", describe(speed)));
         }
         if (!contains(node_speeds, speed.text)) {
-          fail(speed, fmt::format("processor speed {} MHz is not supported (expected 17.5, 20, 22.5, 25, 30 or 35)", speed.text));
+          fail(speed, fmt::format("processor speed {} MHz is not supported (expected 17.5, 20, 22.5, 25, 30 or 35)",
+                                  speed.text));
         }
         node.speed = speed.text;
       } else if (word && attribute.text == "MEMORY") {
@@ -516,7 +523,8 @@ class StatementParser {
       } else if (word && !is_keyword(attribute.text) && !have_type) {
         fail(attribute, fmt::format("unknown processor type '{}' (expected T800 or T805)", attribute.text));
       } else {
-        fail(attribute, fmt::format("unexpected {} in the processor attributes (expected T800, T805, SPEED, MEMORY or WAIT)",
+        fail(attribute, fmt::format("unexpected {} in the processor attributes "
+                                    "(expected T800, T805, SPEED, MEMORY or WAIT)",
                                     describe(attribute)));
       }
     }
@@ -612,8 +620,10 @@ class StatementParser {
     }
     if (at_symbol('+') || at_symbol('-')) param.value = next().text;
     const Token& number = peek();
-    const bool decimal_number = number.kind == TokenKind::decimal || (number.kind == TokenKind::integer && number.text[0] != '#');
-    if (!decimal_number) fail_expected("a number or a word as the parameter value");
+    const bool hex = number.kind == TokenKind::integer && number.text[0] == '#';  // users parse decimal only
+    if ((number.kind != TokenKind::integer && number.kind != TokenKind::decimal) || hex) {
+      fail_expected("a number or a word as the parameter value");
+    }
     param.value += next().text;
     return param;
   }
@@ -634,7 +644,9 @@ class Parser {
   std::optional<Statement> next_statement() {
     const Line* line = lines_.peek();
     if (!line) return std::nullopt;
-    if (line->indent != 0) throw_error(file_, line->number, line->indent + 1, "unexpected indentation (expected column 1)");
+    if (line->indent != 0) {
+      throw_error(file_, line->number, line->indent + 1, "unexpected indentation (expected column 1)");
+    }
     return parse_statement(0);
   }
 
@@ -651,7 +663,8 @@ class Parser {
     const int par_column = par_line.indent + 1;
     const int body_column = par_column + 2;
     if (depth > limits::max_par_depth) {
-      throw_error(file_, par_line.number, par_column, fmt::format("PAR is nested too deeply (limit {})", limits::max_par_depth));
+      throw_error(file_, par_line.number, par_column,
+                  fmt::format("PAR is nested too deeply (limit {})", limits::max_par_depth));
     }
     const Line* line = lines_.peek();
     if (!line || line->indent <= par_line.indent) {
@@ -660,7 +673,8 @@ class Parser {
     }
     for (; line && line->indent > par_line.indent; line = lines_.peek()) {
       if (line->indent + 1 != body_column) {
-        throw_error(file_, line->number, line->indent + 1, fmt::format("unexpected indentation (expected column {})", body_column));
+        throw_error(file_, line->number, line->indent + 1,
+                    fmt::format("unexpected indentation (expected column {})", body_column));
       }
       par.body.push_back(parse_statement(depth));
     }
@@ -687,7 +701,9 @@ class Expander {
     if (topology_.program.empty()) fail(1, 1, "missing PROGRAM line");
     for (std::size_t i = 0; i < topology_.nodes.size(); ++i) {
       const NodeSpec& node = topology_.nodes[i];
-      if (!node_has_process_[i]) throw TopologyError(node.where, fmt::format("processor {} has no process placed", node.name));
+      if (!node_has_process_[i]) {
+        throw TopologyError(node.where, fmt::format("processor {} has no process placed", node.name));
+      }
     }
     return std::move(topology_);
   }
@@ -802,7 +818,9 @@ class Expander {
   End resolve(const LinkRef& ref, int line) {
     const std::size_t node = resolve(ref.node, line);
     const std::int64_t link = eval(ref.link, line);
-    if (link < 0 || link > 3) fail(line, ref.link.column, fmt::format("link index {} is out of range (expected 0..3)", link));
+    if (link < 0 || link > 3) {
+      fail(line, ref.link.column, fmt::format("link index {} is out of range (expected 0..3)", link));
+    }
     return End{node, static_cast<int>(link)};
   }
 
@@ -836,10 +854,13 @@ class Expander {
     std::int64_t wait = 0;
     if (node.wait) {
       wait = eval(*node.wait, s.line);
-      if (wait < 0 || wait > 15) fail(s.line, node.wait->column, fmt::format("WAIT {} is out of range (expected 0..15)", wait));
+      if (wait < 0 || wait > 15) {
+        fail(s.line, node.wait->column, fmt::format("WAIT {} is out of range (expected 0..15)", wait));
+      }
     }
     spend(count - 1, s);  // each array element counts as a statement
-    node_decls_.emplace(std::string(node.name), NodeDecl{topology_.nodes.size(), count, node.count.has_value(), s.line});
+    node_decls_.emplace(std::string(node.name),
+                        NodeDecl{topology_.nodes.size(), count, node.count.has_value(), s.line});
     for (std::int64_t i = 0; i < count; ++i) {
       NodeSpec spec;
       spec.name = node.count ? fmt::format("{}[{}]", node.name, i) : std::string(node.name);
@@ -861,7 +882,8 @@ class Expander {
     if (connect.speed) {
       speed = eval(*connect.speed, s.line);
       if (speed != 5 && speed != 10 && speed != 20) {
-        fail(s.line, connect.speed->column, fmt::format("link speed {} Mbit/s is not supported (expected 5, 10 or 20)", speed));
+        fail(s.line, connect.speed->column,
+             fmt::format("link speed {} Mbit/s is not supported (expected 5, 10 or 20)", speed));
       }
     }
     check_free(from, connect.from, s.line);
@@ -879,7 +901,8 @@ class Expander {
 
   void execute(const Statement& s, const ParStmt& par) {
     if (const auto it = vals_.find(par.var); it != vals_.end()) {
-      fail(s.line, par.column, fmt::format("replicator variable {} is already defined as a VAL at line {}", par.var, it->second.line));
+      fail(s.line, par.column,
+           fmt::format("replicator variable {} is already defined as a VAL at line {}", par.var, it->second.line));
     }
     for (const Replicator& outer : replicators_) {
       if (outer.name == par.var) {
@@ -891,7 +914,8 @@ class Expander {
     const std::int64_t count = eval(par.count, s.line);
     if (count < 0) fail(s.line, par.count.column, fmt::format("replicator count {} is negative", count));
     if (start + count - 1 > std::numeric_limits<std::int32_t>::max()) {
-      fail(s.line, par.start.column, fmt::format("replicator range {}..{} is outside the INT32 range", start, start + count - 1));
+      fail(s.line, par.start.column,
+           fmt::format("replicator range {}..{} is outside the INT32 range", start, start + count - 1));
     }
     replicators_.push_back(Replicator{par.var, start, s.line});
     for (std::int64_t i = 0; i < count; ++i) {
@@ -903,7 +927,8 @@ class Expander {
 
   void execute(const Statement& s, const ProgramStmt& program) {
     if (!topology_.program.empty()) {
-      fail(s.line, s.column, fmt::format("second PROGRAM line (the first is at line {})", topology_.program_where.line));
+      fail(s.line, s.column,
+           fmt::format("second PROGRAM line (the first is at line {})", topology_.program_where.line));
     }
     topology_.program = program.name;
     topology_.program_where = at(s.line, program.column);
@@ -918,7 +943,8 @@ class Expander {
     }
     placed_at_.emplace(process, s.line);
     node_has_process_[node] = true;
-    topology_.places.push_back(PlaceSpec{std::move(process), topology_.nodes[node].name, place.priority, at(s.line, s.column)});
+    topology_.places.push_back(
+        PlaceSpec{std::move(process), topology_.nodes[node].name, place.priority, at(s.line, s.column)});
   }
 
   void execute(const Statement& s, const ParamStmt& param) {
@@ -957,7 +983,8 @@ Topology parse_topology(std::string_view text, std::string_view file_name) {
 
 Topology load_topology(const std::string& path) {
   auto file_error = [&](std::string_view what, int error) {
-    return TopologyError(SourceLocation{path, 0, 0}, fmt::format("cannot {} file: {}", what, std::generic_category().message(error)));
+    return TopologyError(SourceLocation{path, 0, 0},
+                         fmt::format("cannot {} file: {}", what, std::generic_category().message(error)));
   };
   struct Closer {
     void operator()(std::FILE* f) const { std::fclose(f); }

@@ -2,12 +2,6 @@
 
 namespace t800emu::occam {
 
-sim::Task Timer::read(Process& p, std::uint32_t& t) {
-  p.charge(Operation::timer_read);
-  co_await p.spend();
-  t = p.where().timer(p.priority());
-}
-
 sim::Task Timer::wait_after(Process& p, std::uint32_t t) {
   co_await p.spend();  // tin looks at the clock when it executes
   auto& where = p.where();

@@ -16,8 +16,18 @@ constexpr bool after(std::uint32_t a, std::uint32_t b) {
 class Timer {
  public:
   // tim ? t : spends pending cycles first, so the value read is the time the ldtimer executes.
-  struct ReadAwaiter;
-  static sim::Task read(Process& p, std::uint32_t& t);
+  // An awaiter, not a Task: timer reads sit in the controller's inner loop (no frame to allocate).
+  struct ReadAwaiter {
+    Process& p;
+    std::uint32_t& t;
+    bool await_ready() {
+      p.charge(Operation::timer_read);
+      return p.spend().await_ready();
+    }
+    void await_suspend(std::coroutine_handle<> h) { p.where().spend(p, h); }
+    void await_resume() { t = p.where().timer(p.priority()); }
+  };
+  static ReadAwaiter read(Process& p, std::uint32_t& t) { return {p, t}; }
   static sim::Task wait_after(Process& p, std::uint32_t t);
 };
 

@@ -144,7 +144,7 @@ namespace detail {
 
 // Address part of a load: what precedes fpldnl / fpldnladd / fpldnlmul.
 template <class F>
-void address(Workspace& ws, const Operand<F>& o) {
+[[gnu::always_inline]] inline void address(Workspace& ws, const Operand<F>& o) {
   switch (o.kind) {
     case Operand<F>::Kind::local: ws.op(Instr::ldlp, o.slot); break;
     case Operand<F>::Kind::by_reference: ws.op(Instr::ldl, o.slot); break;
@@ -157,7 +157,7 @@ void address(Workspace& ws, const Operand<F>& o) {
 }
 
 template <class F>
-void push(Workspace& ws, const Operand<F>& o) {
+[[gnu::always_inline]] inline void push(Workspace& ws, const Operand<F>& o) {
   if (!o.leaf()) return;  // already on the stack
   if (o.kind == Operand<F>::Kind::constant && o.value == F{0}) {
     ws.op(FpTraits<F>::zero);
@@ -179,7 +179,7 @@ F apply(BinOp op, F a, F b) {
 }
 
 template <class F>
-Fp<F> binary(Workspace& ws, Operand<F> a, Operand<F> b, BinOp op) {
+[[gnu::always_inline]] inline Fp<F> binary(Workspace& ws, Operand<F> a, Operand<F> b, BinOp op) {
   const F value = apply(op, a.value, b.value);
   if (a.kind == Operand<F>::Kind::constant && b.kind == Operand<F>::Kind::constant) {
     return Fp<F>::folded(ws, value);  // constant folding: no code

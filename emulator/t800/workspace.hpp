@@ -21,7 +21,7 @@ class Workspace {
       : process_(&p), memory_(memory), options_(options) {}
 
   // Charge one instruction; `operand` decides its pfix/nfix bytes (one cycle each).
-  void op(Instr i, std::int64_t operand = 0) {
+  [[gnu::always_inline]] void op(Instr i, std::int64_t operand = 0) {
     const InstrInfo& in = info(i);
     const int prefixes = prefix_bytes(operand);
     std::uint64_t cycles = in.cycles + static_cast<unsigned>(prefixes);

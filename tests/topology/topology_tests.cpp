@@ -185,6 +185,24 @@ TEST_CASE("nested replicators expand in order", "[topology]") {
   CHECK(t.places[4].node == "n[4]");
 }
 
+TEST_CASE("the grid example from the format reference parses", "[topology]") {
+  const Topology t = parse_topology("VAL rows IS 2 :\n"
+                                    "VAL cols IS 3 :\n"
+                                    "[rows * cols] NODE cell : T805 SPEED 25\n"
+                                    "PAR r = 0 FOR rows\n"
+                                    "  PAR c = 0 FOR cols - 1\n"
+                                    "    CONNECT cell[(r * cols) + c][link][1] TO cell[(r * cols) + c + 1][link][3]\n"
+                                    "PROGRAM grid\n"
+                                    "PAR n = 0 FOR rows * cols\n"
+                                    "  PLACE worker[n] ON cell[n]\n",
+                                    "grid.top");
+  CHECK(t.nodes.size() == 6);
+  CHECK(t.nodes[5].type == "T805");
+  CHECK(t.nodes[5].speed_mhz == "25");
+  CHECK(t.connects.size() == 4);
+  CHECK(t.places.size() == 6);
+}
+
 TEST_CASE("layout: comments, blank lines, CRLF, tabs between tokens, UTF-8 in comments", "[topology]") {
   const Topology t = parse_topology("\r\n-- caf\xC3\xA9 \xE2\x80\x94 \xF0\x9F\x98\x80\r\n"
                                     "NODE a :\tT800\r\n"
@@ -275,9 +293,11 @@ TEST_CASE("error: bad processor attributes", "[topology][error]") {
   CHECK(error_of("NODE a : SPEED fast\n") ==
         "farm.top:1:16: error: expected the processor speed in MHz after SPEED, found 'fast'");
   CHECK(error_of("NODE a : SPEED 20 SPEED 25\n") == "farm.top:1:19: error: SPEED is given twice");
-  CHECK(error_of("NODE a : MEMORY dram\n") == "farm.top:1:17: error: expected onchip or external after MEMORY, found 'dram'");
+  CHECK(error_of("NODE a : MEMORY dram\n") ==
+        "farm.top:1:17: error: expected onchip or external after MEMORY, found 'dram'");
   CHECK(error_of("NODE a : T800 TO\n") ==
-        "farm.top:1:15: error: unexpected keyword TO in the processor attributes (expected T800, T805, SPEED, MEMORY or WAIT)");
+        "farm.top:1:15: error: unexpected keyword TO in the processor attributes "
+        "(expected T800, T805, SPEED, MEMORY or WAIT)");
 }
 
 TEST_CASE("error: WAIT without external memory, or out of range", "[topology][error]") {
@@ -285,7 +305,8 @@ TEST_CASE("error: WAIT without external memory, or out of range", "[topology][er
         "farm.top:1:15: error: WAIT needs MEMORY external (on-chip memory has no wait states)");
   CHECK(error_of("NODE a : WAIT 0 MEMORY onchip\n") ==
         "farm.top:1:10: error: WAIT needs MEMORY external (on-chip memory has no wait states)");
-  CHECK(error_of("NODE a : MEMORY external WAIT 16\n") == "farm.top:1:31: error: WAIT 16 is out of range (expected 0..15)");
+  CHECK(error_of("NODE a : MEMORY external WAIT 16\n") ==
+        "farm.top:1:31: error: WAIT 16 is out of range (expected 0..15)");
 }
 
 TEST_CASE("error: array size out of range", "[topology][error]") {
@@ -320,7 +341,8 @@ TEST_CASE("error: the same link end connected twice", "[topology][error]") {
 }
 
 TEST_CASE("error: a link connected to itself", "[topology][error]") {
-  CHECK(error_of(with_base("CONNECT a[link][2] TO a[link][2]\n")) == "farm.top:6:23: error: link 2 of a is connected to itself");
+  CHECK(error_of(with_base("CONNECT a[link][2] TO a[link][2]\n")) ==
+        "farm.top:6:23: error: link 2 of a is connected to itself");
 }
 
 TEST_CASE("error: unsupported link speed", "[topology][error]") {
@@ -338,7 +360,8 @@ TEST_CASE("error: unknown keyword at the start of a statement", "[topology][erro
         "farm.top:6:1: error: unknown statement 'SEQ' (expected VAL, NODE, CONNECT, PAR, PROGRAM, PLACE or PARAM)");
   CHECK(error_of("node a : T800\n") == "farm.top:1:1: error: unknown statement 'node' (keywords are upper case: NODE)");
   CHECK(error_of(with_base("TO x\n")) ==
-        "farm.top:6:1: error: unknown statement keyword TO (expected VAL, NODE, CONNECT, PAR, PROGRAM, PLACE or PARAM)");
+        "farm.top:6:1: error: unknown statement keyword TO "
+        "(expected VAL, NODE, CONNECT, PAR, PROGRAM, PLACE or PARAM)");
 }
 
 TEST_CASE("error: junk after a complete statement", "[topology][error]") {
@@ -361,7 +384,8 @@ TEST_CASE("error: syntax, showing what was expected", "[topology][error]") {
         "farm.top:6:14: error: expected a number, a name or '(' in the expression, found end of line");
   CHECK(error_of("VAL x IS 1.5 :\n") == "farm.top:1:10: error: expected an integer, found '1.5'");
   CHECK(error_of("VAL x IS (1 + 2 :\n") == "farm.top:1:17: error: expected ')' to close the parenthesis, found ':'");
-  CHECK(error_of("VAL link IS 1 :\n") == "farm.top:1:5: error: 'link' is reserved for link ends and cannot name a value");
+  CHECK(error_of("VAL link IS 1 :\n") ==
+        "farm.top:1:5: error: 'link' is reserved for link ends and cannot name a value");
   CHECK(error_of(with_base("PARAM x = #FF\n")) ==
         "farm.top:6:11: error: expected a number or a word as the parameter value, found '#FF'");
 }
@@ -372,7 +396,8 @@ TEST_CASE("error: syntax is checked in a PAR body that runs zero times", "[topol
 }
 
 TEST_CASE("error: processor with no process placed", "[topology][error]") {
-  CHECK(error_of("NODE a : T800\n[4] NODE w : T800\nPROGRAM p\nPLACE a ON a\nPAR i = 0 FOR 3\n  PLACE w[i] ON w[i]\n") ==
+  CHECK(error_of("NODE a : T800\n[4] NODE w : T800\nPROGRAM p\nPLACE a ON a\n"
+                 "PAR i = 0 FOR 3\n  PLACE w[i] ON w[i]\n") ==
         "farm.top:2:10: error: processor w[3] has no process placed");
 }
 
@@ -398,12 +423,15 @@ TEST_CASE("error: indentation", "[topology][error]") {
   CHECK(error_of(with_base(" PLACE c ON a\n")) == "farm.top:6:2: error: unexpected indentation (expected column 1)");
   CHECK(error_of(with_base("PAR i = 0 FOR 2\n  PAR j = 0 FOR 2\n    PLACE c[i][j] ON a\n   PLACE d ON a\n")) ==
         "farm.top:9:4: error: unexpected indentation (expected column 5)");
-  CHECK(error_of(with_base(nested(65, "PLACE c ON a"))) == "farm.top:70:129: error: PAR is nested too deeply (limit 64)");
+  CHECK(error_of(with_base(nested(65, "PLACE c ON a"))) ==
+        "farm.top:70:129: error: PAR is nested too deeply (limit 64)");
 }
 
 TEST_CASE("error: tab in indentation", "[topology][error]") {
-  CHECK(error_of(with_base("PAR i = 0 FOR 1\n\tPLACE c ON a\n")) == "farm.top:7:1: error: tab in indentation (use spaces)");
-  CHECK(error_of(with_base("PAR i = 0 FOR 1\n \tPLACE c ON a\n")) == "farm.top:7:2: error: tab in indentation (use spaces)");
+  CHECK(error_of(with_base("PAR i = 0 FOR 1\n\tPLACE c ON a\n")) ==
+        "farm.top:7:1: error: tab in indentation (use spaces)");
+  CHECK(error_of(with_base("PAR i = 0 FOR 1\n \tPLACE c ON a\n")) ==
+        "farm.top:7:2: error: tab in indentation (use spaces)");
 }
 
 TEST_CASE("error: invalid UTF-8, even in a comment", "[topology][error]") {
@@ -414,13 +442,15 @@ TEST_CASE("error: invalid UTF-8, even in a comment", "[topology][error]") {
 }
 
 TEST_CASE("error: non-ASCII outside a comment", "[topology][error]") {
-  CHECK(error_of(with_base("PLACE caf\xC3\xA9 ON a\n")) == "farm.top:6:10: error: non-ASCII character outside a comment");
+  CHECK(error_of(with_base("PLACE caf\xC3\xA9 ON a\n")) ==
+        "farm.top:6:10: error: non-ASCII character outside a comment");
 }
 
 TEST_CASE("error: control characters", "[topology][error]") {
   CHECK(error_of(with_base("PLACE c\x01 ON a\n")) == "farm.top:6:8: error: control character 0x01 is not allowed");
   CHECK(error_of(with_base("-- nul \0 here\n"s)) == "farm.top:6:8: error: control character 0x00 is not allowed");
-  CHECK(error_of(with_base("PLACE c ON a\rPLACE d ON a\n")) == "farm.top:6:13: error: control character 0x0D is not allowed");
+  CHECK(error_of(with_base("PLACE c ON a\rPLACE d ON a\n")) ==
+        "farm.top:6:13: error: control character 0x0D is not allowed");
 }
 
 TEST_CASE("error: unexpected character or malformed number", "[topology][error]") {
@@ -448,7 +478,8 @@ TEST_CASE("error: replicator variable redefines a name", "[topology][error]") {
 }
 
 TEST_CASE("error: bad replicator count or range", "[topology][error]") {
-  CHECK(error_of(with_base("PAR i = 0 FOR 1 - 2\n  PLACE c[i] ON a\n")) == "farm.top:6:15: error: replicator count -1 is negative");
+  CHECK(error_of(with_base("PAR i = 0 FOR 1 - 2\n  PLACE c[i] ON a\n")) ==
+        "farm.top:6:15: error: replicator count -1 is negative");
   CHECK(error_of(with_base("PAR i = #7FFFFFFF FOR 2\n  PLACE c[i] ON a\n")) ==
         "farm.top:6:9: error: replicator range 2147483647..2147483648 is outside the INT32 range");
 }
@@ -469,7 +500,8 @@ TEST_CASE("error: too many expression terms evaluated", "[topology][error]") {
 }
 
 TEST_CASE("error: arithmetic", "[topology][error]") {
-  CHECK(error_of("VAL big IS #7FFFFFFF + 1 :\n") == "farm.top:1:12: error: value 2147483648 is outside the INT32 range");
+  CHECK(error_of("VAL big IS #7FFFFFFF + 1 :\n") ==
+        "farm.top:1:12: error: value 2147483648 is outside the INT32 range");
   CHECK(error_of("VAL z IS 4 / (2 - 2) :\n") == "farm.top:1:12: error: division by zero");
   CHECK(error_of("VAL z IS 4 \\ 0 :\n") == "farm.top:1:12: error: division by zero");
   CHECK(error_of("VAL o IS #7FFFFFFFFFFFFFFF + 1 :\n") ==
@@ -483,7 +515,8 @@ TEST_CASE("error: arithmetic", "[topology][error]") {
 }
 
 TEST_CASE("error: unknown name in an expression", "[topology][error]") {
-  CHECK(error_of(with_base("PAR i = 0 FOR n\n  PLACE c ON a\n")) == "farm.top:6:15: error: unknown name n in expression");
+  CHECK(error_of(with_base("PAR i = 0 FOR n\n  PLACE c ON a\n")) ==
+        "farm.top:6:15: error: unknown name n in expression");
   CHECK(error_of(with_base("PAR i = 0 FOR 2\n  PLACE c[i] ON a\nPLACE d[i] ON a\n")) ==
         "farm.top:8:9: error: unknown name i in expression");
 }

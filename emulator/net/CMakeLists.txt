@@ -4,4 +4,4 @@ target_link_libraries(t800emu_net_topology PUBLIC t800emu_options PRIVATE fmt::f
 
 # The network built from a topology: processors, environment (and links).
 add_library(t800emu_net STATIC network.cpp)
-target_link_libraries(t800emu_net PUBLIC t800emu_net_topology t800emu_t800 fmt::fmt)
+target_link_libraries(t800emu_net PUBLIC t800emu_net_topology t800emu_link fmt::fmt)

@@ -11,6 +11,33 @@ Network::Network(const Topology& topology) : environment_(kernel_) {
     t800::MemoryConfig memory{node.memory == MemoryKind::external, node.wait_states};
     processors_.push_back(std::make_unique<t800::Processor>(kernel_, node.name, *clock, memory));
   }
+  for (const auto& c : topology.connects) {
+    Connection conn;
+    conn.a = c.from.node;
+    conn.b = c.to.node;
+    conn.link_a = c.from.link;
+    conn.link_b = c.to.link;
+    conn.link = std::make_unique<link::Link>(
+        kernel_, fmt::format("{}.link{} <-> {}.link{}", conn.a, conn.link_a, conn.b, conn.link_b), c.mbit_per_s);
+    connections_.push_back(std::move(conn));
+  }
+}
+
+bool Network::join(occam::ChannelBase& c, const std::string& from, const std::string& to) {
+  if (from == to) return true;  // a soft channel
+  for (auto& conn : connections_) {
+    if (conn.a == from && conn.b == to && !conn.used[0]) {
+      conn.used[0] = true;
+      conn.link->connect(link::Side::a, c);
+      return true;
+    }
+    if (conn.b == from && conn.a == to && !conn.used[1]) {
+      conn.used[1] = true;
+      conn.link->connect(link::Side::b, c);
+      return true;
+    }
+  }
+  return false;
 }
 
 t800::Processor* Network::processor(std::string_view name) {

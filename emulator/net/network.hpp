@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "emulator/link/link.hpp"
 #include "emulator/net/topology.hpp"
 #include "emulator/occam/environment.hpp"
 #include "emulator/sim/kernel.hpp"
@@ -24,6 +25,19 @@ class Network {
   t800::Processor* processor(std::string_view name);
   const std::vector<std::unique_ptr<t800::Processor>>& processors() const { return processors_; }
 
+  // Joins a channel from the process on node `from` to the one on node `to`: a soft channel on
+  // one processor, else the first link that connects the two nodes and whose direction is free
+  // (one channel per direction of a link, as on the T800). False if the links given cannot.
+  bool join(occam::ChannelBase& c, const std::string& from, const std::string& to);
+
+  struct Connection {
+    std::string a, b;  // node names
+    int link_a = 0, link_b = 0;
+    std::unique_ptr<link::Link> link;
+    bool used[2] = {false, false};  // a->b, b->a
+  };
+  const std::vector<Connection>& connections() const { return connections_; }
+
   // Every live process that is not running or ready, with what it waits for.
   std::string blocked_processes() const;
 
@@ -31,6 +45,7 @@ class Network {
   sim::Kernel kernel_;
   occam::Environment environment_;
   std::vector<std::unique_ptr<t800::Processor>> processors_;
+  std::vector<Connection> connections_;
 };
 
 }  // namespace t800emu::net

@@ -1,0 +1,194 @@
+#pragma once
+// An InMos serial link between two transputers (t800-timing.md §6, architecture.md §4).
+//
+// A Link joins one link of the processor on side a to one link of the processor on side b. It
+// has two wires, one driven by each side. The wire driven by side s carries, in time order and
+// one packet at a time, the data packets of s's messages and the acknowledge packets for the
+// other side's data. Per byte (t800::facts):
+//  - the sender's link engine sends a data packet (link_data_bits long);
+//  - the receiver starts an acknowledge (link_ack_bits long) on the opposite wire
+//    link_ack_delay_half_bits after the data packet's start (overlapped ack), if a process is
+//    inputting on the channel; otherwise the byte stays in the receiver's one-byte buffer and
+//    is acknowledged when the input instruction executes;
+//  - the sender sends the next byte once it has the ack of the previous one, its wire is free,
+//    and link_byte_gap_half_bits have passed since its previous data packet ended.
+// The sending process is rescheduled when the ack of its last byte has arrived, the receiving
+// process when its last byte has fully arrived. The engines are DMA: the CPU pays only for the
+// in/out instruction.
+//
+// Modelling choices not fixed by the sources:
+//  - when an ack and a data packet are both waiting for a wire that becomes free, the ack goes
+//    first (it is what lets the other side continue); packets that become ready at the same
+//    instant compete, whatever the order of their events;
+//  - the byte-to-byte gap applies between two data packets on a wire, not after an ack;
+//  - a byte that arrives with no input waiting marks the channel ready for ALT when it has fully
+//    arrived (it is then in the one-byte buffer);
+//  - the link is a byte stream: an input takes as many bytes as it asks for, whatever the sizes
+//    of the messages output; bytes are copied with memcpy (payloads are trivially copyable).
+//
+// One kernel event per packet end (and one for the ack decision), so every byte's departure and
+// arrival is known; trace() can record them. The Link must outlive the kernel run: pending
+// events point to it.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "emulator/occam/channel.hpp"
+#include "emulator/occam/process.hpp"
+#include "emulator/sim/kernel.hpp"
+#include "emulator/sim/task.hpp"
+#include "emulator/sim/time.hpp"
+
+namespace t800emu::link {
+
+enum class Side : std::uint8_t { a, b };
+constexpr Side other(Side s) { return s == Side::a ? Side::b : Side::a; }
+const char* to_string(Side s);
+
+// One packet edge on a wire, for tests and traces.
+struct PacketEvent {
+  enum class Kind : std::uint8_t { data_start, data_end, ack_start, ack_end };
+  sim::Time at;
+  Side from;              // the side that sent the message this packet carries or acknowledges
+  Kind kind;
+  std::uint32_t byte;     // the byte's index in its message
+  std::uint64_t message;  // 0 for the first message sent from `from`, 1 for the next, ...
+
+  bool is_data() const { return kind == Kind::data_start || kind == Kind::data_end; }
+  // The side driving the wire the packet is on: data go from the sender, acks come back.
+  Side wire() const { return is_data() ? from : other(from); }
+  bool operator==(const PacketEvent&) const = default;
+};
+const char* to_string(PacketEvent::Kind k);
+
+class Link {
+ public:
+  // mbit_per_s is 5, 10 or 20 (std::invalid_argument otherwise).
+  Link(sim::Kernel& kernel, std::string name, int mbit_per_s);
+  Link(const Link&) = delete;
+  Link& operator=(const Link&) = delete;
+  ~Link();
+
+  const std::string& name() const { return name_; }
+  int mbit_per_s() const { return mbit_per_s_; }
+  sim::Duration bit_time() const { return sim::Duration::ps(bit_ps_); }
+
+  // The transport of the direction whose messages side `from` sends. A channel from the
+  // processor on side a to the one on side b uses transport_from(Side::a): its output end runs
+  // on a, its input end on b (one channel per direction, as on the T800).
+  occam::Transport& transport_from(Side from);
+
+  // connect: one ChannelBase object serves both ends (output on side `from`, input on the
+  // other side); it gets this direction's transport. connect_output / connect_input attach two
+  // separate objects instead; the input end is the one marked ready for ALT.
+  void connect(Side from, occam::ChannelBase& c);
+  void connect_output(Side from, occam::ChannelBase& c);
+  void connect_input(Side from, occam::ChannelBase& c);
+
+  // Observations, per direction (the wire driven by `from`).
+  std::uint64_t bytes(Side from) const;     // data bytes that have fully arrived
+  std::uint64_t messages(Side from) const;  // outputs completed (last ack received)
+  sim::Duration busy(Side from) const;      // time the wire was occupied: its data + acks back
+
+  // Packet edges in time order, recorded while enabled (off by default).
+  void enable_trace(bool on = true) { tracing_ = on; }
+  const std::vector<PacketEvent>& trace() const { return trace_; }
+  void clear_trace() { trace_.clear(); }
+
+ private:
+  // The occam::Transport of one direction.
+  class Direction final : public occam::Transport {
+   public:
+    Direction(Link& link, Side from);
+    sim::Task output(occam::Process& p, occam::ChannelBase& c, const void* src, std::uint32_t bytes) override;
+    sim::Task input(occam::Process& p, occam::ChannelBase& c, void* dst, std::uint32_t bytes) override;
+
+   private:
+    Link& link_;
+    Side from_;
+    std::string output_wait_;  // what a blocked process waits for, in deadlock reports
+    std::string input_wait_;
+  };
+
+  // The wire driven by one side: at most one data packet (its own) and one ack (for the other
+  // direction) can be waiting for it, since a sender waits for each byte's ack.
+  struct Wire {
+    bool busy = false;
+    bool sent_data = false;
+    sim::Time last_data_end;  // of the data packet sent last (perhaps still on the wire)
+    bool data_waiting = false;
+    sim::Time data_ready;
+    bool ack_waiting = false;
+    sim::Time ack_ready;
+    std::uint32_t ack_byte = 0;  // the byte the waiting or current ack acknowledges
+    std::uint64_t ack_message = 0;
+    bool arbitration_due = false;  // an event will pick the next packet
+    sim::Time arbitration_at;
+    std::uint64_t arbitration_epoch = 0;
+    sim::Duration busy_time;
+    std::uint64_t bytes = 0;
+  };
+
+  // The sending link engine of one direction.
+  struct Sender {
+    occam::Process* process = nullptr;  // outputting, until its last ack
+    occam::ChannelBase* channel = nullptr;
+    const unsigned char* src = nullptr;
+    std::uint32_t length = 0;
+    std::uint32_t next = 0;             // the next byte to send
+    std::uint64_t message = 0;          // messages completed
+  };
+
+  // The receiving link engine of one direction and its one-byte buffer.
+  struct Receiver {
+    occam::Process* process = nullptr;  // inputting, until its last byte has arrived
+    occam::ChannelBase* channel = nullptr;  // the input end, if attached
+    occam::ChannelBase* current = nullptr;  // the channel of the input in progress
+    occam::ChannelBase* marked = nullptr;   // the channel set ready for ALT
+    unsigned char* dst = nullptr;
+    std::uint32_t want = 0, got = 0, acked = 0;
+    enum class Slot : std::uint8_t { empty, arriving, held } slot = Slot::empty;
+    bool identified = false;    // the data packet's ack point has passed
+    bool acknowledged = false;  // its ack has been sent (or is waiting for the wire)
+    unsigned char value = 0;
+    std::uint32_t byte = 0;
+    std::uint64_t message = 0;
+  };
+
+  static constexpr std::size_t index(Side s) { return s == Side::a ? 0 : 1; }
+  static constexpr Side side(std::uint64_t i) { return i == 0 ? Side::a : Side::b; }
+
+  void start_output(Side from, occam::Process& p, occam::ChannelBase& c, const void* src, std::uint32_t bytes);
+  bool start_input(Side from, occam::Process& p, occam::ChannelBase& c, void* dst, std::uint32_t bytes);
+
+  void post_data(Side from);
+  void post_ack(Side from);  // acknowledge the byte in from's receiver slot
+  void try_acknowledge(Side from);
+  bool deliver(Side from);
+  void kick(Side wire);
+  void start_data(Side from);
+  void start_ack(Side wire);
+  void record(Side from, PacketEvent::Kind kind, std::uint32_t byte, std::uint64_t message);
+
+  static void on_arbitrate(void* self, std::uint64_t wire);
+  static void on_data_identified(void* self, std::uint64_t from);
+  static void on_data_end(void* self, std::uint64_t from);
+  static void on_ack_end(void* self, std::uint64_t from);
+
+  sim::Kernel& kernel_;
+  std::string name_;
+  int mbit_per_s_;
+  std::int64_t bit_ps_;
+  sim::Duration data_time_, ack_time_, ack_delay_, byte_gap_;
+
+  std::array<Direction, 2> directions_;
+  std::array<Wire, 2> wires_;  // [index(s)]: driven by s
+  std::array<Sender, 2> senders_;
+  std::array<Receiver, 2> receivers_;  // [index(from)]: the receiver of from's messages
+
+  bool tracing_ = false;
+  std::vector<PacketEvent> trace_;
+};
+
+}  // namespace t800emu::link

@@ -14,7 +14,9 @@ sim::Task control_loop(occam::Process& p, ControlLoopConfig cfg, occam::Channel<
                        occam::Channel<Torques<F>>& actuators, ControlRecord& record) {
   Controller2Dof<F> c(p, cfg.memory, cfg.robot, cfg.options);
   t800::Workspace& ws = c.workspace();
-  const auto period_ticks = static_cast<std::uint32_t>(std::llround(cfg.options.period_s * 1e6));
+  // The period in ticks of the clock this priority reads (timer 0 at high, timer 1 at low).
+  const double tick_s = 1e-9 * static_cast<double>(p.priority() == occam::Priority::high ? t800::facts::timer0_tick_ns : t800::facts::timer1_tick_ns);
+  const auto period_ticks = static_cast<std::uint32_t>(std::llround(cfg.options.period_s / tick_s));
   std::uint32_t next = 0;
   co_await Timer::read(p, next);  // tim ? next
   Sample<F> sample{};

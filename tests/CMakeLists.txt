@@ -1,3 +1,8 @@
 find_package(Catch2 REQUIRED)
 include(${Catch2_DIR}/Catch.cmake)
 add_subdirectory(topology)
+add_subdirectory(link)
+add_subdirectory(costs)
+add_subdirectory(core)
+add_subdirectory(kernels)
+add_subdirectory(cli)

@@ -1,5 +1,5 @@
 // t800emu: the command line. Argument parsing only; the work is in tools/app and the library.
-// Exit codes (docs/reliability.md): 0 success, 1 emulation error (deadlock, a process failed,
+// Exit codes (README.md): 0 success, 1 emulation error (deadlock, a process failed,
 // time bound reached), 2 usage or input error.
 #include <cstdio>
 #include <filesystem>
@@ -32,8 +32,7 @@ the 2-DOF inverse-dynamics controller on one T800-20 with on-chip RAM, 1 ms peri
 
   run TOPOLOGY   emulate the network a topology file describes and report its timings
   costs          print the T800 cost table (every cycle count and its source)
-
-Options)";
+)";
 
 // Writes the whole text to path, or nothing: a temporary file in the same folder, then rename.
 bool write_whole(const std::string& path, const std::string& text, std::string& error) {
@@ -107,7 +106,7 @@ int main(int argc, char** argv) {
     return kUsageError;
   }
   if (vm.count("help")) {
-    std::cout << kUsage << ":\n" << opts << "\nExit codes: 0 success, 1 emulation error (deadlock, failure, time bound), 2 usage or input error.\n";
+    std::cout << kUsage << "\n" << opts << "\nExit codes: 0 success, 1 emulation error (deadlock, failure, time bound), 2 usage or input error.\n";
     return kOk;
   }
   if (vm.count("version")) {

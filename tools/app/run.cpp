@@ -169,6 +169,17 @@ report::RunSummary run_topology(const net::Topology& topology, const RunOptions&
     p.timeslices = cpu->timeslices();
     r.processors.push_back(p);
   }
+  for (const auto& conn : network.connections()) {
+    for (const auto side : {link::Side::a, link::Side::b}) {
+      report::LinkSummary l;
+      l.name = side == link::Side::a ? fmt::format("{}.link{} -> {}.link{}", conn.a, conn.link_a, conn.b, conn.link_b)
+                                     : fmt::format("{}.link{} -> {}.link{}", conn.b, conn.link_b, conn.a, conn.link_a);
+      l.mbit_per_s = conn.link->mbit_per_s();
+      l.bytes = conn.link->bytes(side);
+      l.busy_share = static_cast<double>(conn.link->busy(side).ps()) / static_cast<double>(elapsed.ps() > 0 ? elapsed.ps() : 1);
+      r.links.push_back(l);
+    }
+  }
   r.last_torques = record.last_torques;
   r.torque_hash = record.torque_hash;
   r.worst_tracking_error_rad = record.worst_tracking_error;

@@ -1,0 +1,55 @@
+# The command line, run as a user runs it. Exit codes are checked by expect_exit.sh (a plain
+# add_test with PASS_REGULAR_EXPRESSION would ignore them); the JSON report and --output are
+# checked by cli_tests, which runs the binary and parses its output with nlohmann::json.
+set(EXPECT_EXIT sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
+set(T800EMU_BIN $<TARGET_FILE:t800emu>)
+set(SINGLE_TOP ${PROJECT_SOURCE_DIR}/topologies/single.top)
+
+function(cli_test name code)
+  add_test(NAME cli.${name} COMMAND ${EXPECT_EXIT} ${code} ${ARGN})
+endfunction()
+
+# success
+cli_test(no_arguments 0 -o "^level +timer 0" -o "^1 +[0-9.]+ us" -- ${T800EMU_BIN})
+cli_test(help 0 -o "usage: t800emu" -o "--format" -- ${T800EMU_BIN} --help)
+cli_test(help_short 0 -o "usage: t800emu" -- ${T800EMU_BIN} -h)
+cli_test(version 0 -o "^t800emu ${PROJECT_VERSION}$" -- ${T800EMU_BIN} --version)
+cli_test(costs 0 -o "^fpldnlsn +[0-9]+ +[0-9]+ " -o "ClockIn" -- ${T800EMU_BIN} costs)
+cli_test(run_file 0 -o "topology .*single\\.top" -o "^total " -- ${T800EMU_BIN} run ${SINGLE_TOP} --periods 10)
+cli_test(run_file_without_command 0 -o "^4 +[0-9.]+ us" -- ${T800EMU_BIN} ${SINGLE_TOP} --periods 10)
+cli_test(real64 0 -o "REAL64" -- ${T800EMU_BIN} --periods 10 --precision REAL64)
+cli_test(format_json 0 -o "\"levels\"" -- ${T800EMU_BIN} --periods 10 --format json)
+
+# usage and input errors: exit 2, a message on standard error
+cli_test(unknown_option 2 -e "unrecognised option '--no-such-option'" -- ${T800EMU_BIN} --no-such-option)
+cli_test(format_bogus 2 -e "--format 'bogus' is not known" -- ${T800EMU_BIN} --format bogus)
+cli_test(missing_file 2 -e "no_such_topology\\.top" -e "cannot open" --
+         ${T800EMU_BIN} run ${CMAKE_CURRENT_BINARY_DIR}/no_such_topology.top)
+cli_test(precision_real16 2 -e "precision 'REAL16' is not known" -- ${T800EMU_BIN} --precision REAL16)
+cli_test(periods_0 2 -e "--periods 0 is out of range" -- ${T800EMU_BIN} --periods 0)
+cli_test(periods_not_a_number 2 -e "periods" -- ${T800EMU_BIN} --periods ten)
+cli_test(trig_bogus 2 -e "trig 'sometimes' is not known" -- ${T800EMU_BIN} --trig sometimes)
+cli_test(parameters_bogus 2 -e "parameters 'consts' is not known" -- ${T800EMU_BIN} --parameters consts)
+cli_test(max_time_0 2 -e "--max-time" -- ${T800EMU_BIN} --max-time 0)
+cli_test(costs_with_argument 2 -e "costs takes no arguments" -- ${T800EMU_BIN} costs ${SINGLE_TOP})
+cli_test(two_topologies 2 -e "one topology file, got 2" -- ${T800EMU_BIN} run ${SINGLE_TOP} ${SINGLE_TOP})
+
+# emulation errors: exit 1 (the time bound ends a 1000-period run after 0.5 ms emulated)
+cli_test(time_bound 1 -e "time bound" -- ${T800EMU_BIN} --max-time 0.0005)
+
+# the driver itself: each of these must fail, so the checks above are real
+add_test(NAME cli.driver_rejects_other_exit_code COMMAND ${EXPECT_EXIT} 0 -- sh -c "exit 2")
+add_test(NAME cli.driver_rejects_success_when_failure_expected COMMAND ${EXPECT_EXIT} 2 -- sh -c "exit 0")
+add_test(NAME cli.driver_rejects_unmatched_stdout COMMAND ${EXPECT_EXIT} 0 -o "level" -- sh -c "echo costs")
+add_test(NAME cli.driver_rejects_unmatched_stderr COMMAND ${EXPECT_EXIT} 0 -e "level" -- sh -c "echo level")
+set_tests_properties(cli.driver_rejects_other_exit_code cli.driver_rejects_success_when_failure_expected
+                     cli.driver_rejects_unmatched_stdout cli.driver_rejects_unmatched_stderr
+                     PROPERTIES WILL_FAIL TRUE)
+
+# JSON report and --output
+add_executable(cli_tests main.cpp cli_tests.cpp)
+target_link_libraries(cli_tests PRIVATE t800emu_options nlohmann_json::nlohmann_json Catch2::Catch2)
+target_compile_definitions(cli_tests PRIVATE T800EMU_BINARY="$<TARGET_FILE:t800emu>"
+                                             T800EMU_TOPOLOGY_DIR="${PROJECT_SOURCE_DIR}/topologies")
+add_dependencies(cli_tests t800emu)
+catch_discover_tests(cli_tests)

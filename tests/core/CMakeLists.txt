@@ -1,0 +1,15 @@
+# Tests of the emulator core: simulated time, the event kernel, the occam primitives (channels,
+# ALT, PAR, timers) and the T800 scheduler (priorities, preemption, timeslicing, speed grades).
+add_executable(core_tests
+  main.cpp
+  helpers.cpp
+  time_tests.cpp
+  kernel_tests.cpp
+  channel_tests.cpp
+  alt_tests.cpp
+  par_tests.cpp
+  deadlock_tests.cpp
+  scheduling_tests.cpp
+  timer_tests.cpp)
+target_link_libraries(core_tests PRIVATE t800emu_net Catch2::Catch2)
+catch_discover_tests(core_tests)

@@ -1,0 +1,4 @@
+# Costed arithmetic and the maths library's values and cycle costs.
+add_executable(costs_tests main.cpp costed_arithmetic_tests.cpp maths_library_tests.cpp)
+target_link_libraries(costs_tests PRIVATE t800emu_kernels Catch2::Catch2)
+catch_discover_tests(costs_tests)

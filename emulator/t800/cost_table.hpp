@@ -107,7 +107,7 @@ inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> k
     {"runp", 11, 2, 0, "T4NB 10 + pfix", 'M'},
     {"in (+2w)", 19, 1, 0, "T4NB 2w+19, w = words (opr 7)", 'M'},
     {"out (+2w)", 19, 1, 0, "T4NB 2w+19, w = words (opr 11)", 'M'},
-    {"outword", 24, 2, 0, "T4NB 23 + pfix (DZ says 25)", 'L'},
+    {"outword", 24, 2, 0, "T4NB 23 + pfix (DZ says 25); see cost-model.md: opr #F needs no pfix, to fix", 'L'},
     {"testerr", 3, 2, 0, "T4NB 2 + pfix", 'M'},
     {"fpldnlsn", 3, 2, 1, "T4NB §4 2 + pfix", 'M'},
     {"fpldnldb", 4, 2, 2, "T4NB §4 3 + pfix", 'M'},
@@ -194,22 +194,25 @@ inline constexpr std::array<Fact, 14> kFacts = {{
 // Number of pfix/nfix bytes needed to encode operand n (t800-timing.md §1: each extra 4 bits of
 // operand costs one prefix, one cycle).
 constexpr int prefix_bytes(std::int64_t n) {
-  int count = 0;
-  if (n >= 0) {
-    while (n > 15) {
-      n >>= 4;
-      ++count;
-    }
-  } else {
-    // nfix encodes the complement: operands down to -16 need one nfix, and so on.
-    std::int64_t m = ~n;
-    ++count;
-    while (m > 15) {
-      m >>= 4;
-      ++count;
-    }
+  // Transputer encoding: a positive n > 15 is pfix (n >> 4) then the op; a negative n is
+  // nfix ((~n) >> 4) then the op, and that nfix's own operand is encoded the same way.
+  if (n >= 0 && n < 16) return 0;
+  if (n >= 16) return 1 + prefix_bytes(n >> 4);
+  const std::int64_t m = (~n) >> 4;
+  return 1 + (m < 16 ? 0 : prefix_bytes(m));
+}
+
+// Selector codes of the sequence ops (ldc code; fpentry), from the T800 opcode list [T4NB];
+// a code of 16 or more needs a pfix on its ldc.
+constexpr std::int64_t selector_code(Instr i) {
+  switch (i) {
+    case Instr::fpur32tor64: return 0x07;
+    case Instr::fpur64tor32: return 0x08;
+    case Instr::fpuabs: return 0x0B;
+    case Instr::fpudivby2: return 0x11;
+    case Instr::fpumulby2: return 0x12;
+    default: return 0;
   }
-  return count;
 }
 
 }  // namespace t800emu::t800

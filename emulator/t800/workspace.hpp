@@ -35,7 +35,7 @@ class Workspace {
   }
   // Selector-sequence FPU op: ldc n; fpentry (t800-timing.md §1).
   void fpu_selector(Instr i) {
-    op(Instr::ldc);
+    op(Instr::ldc, selector_code(i));
     op(Instr::fpentry);
     op(i);
   }

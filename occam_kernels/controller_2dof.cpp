@@ -54,72 +54,105 @@ Fp<F> Controller2Dof<F>::sin_of(const R& x) {
   else return DSIN(ws, x);
 }
 
-// Level 1: (e1), (e2), (e5), (e6), (e12); with trigonometric values computed once, also
-// COS q2, SIN q2, COS q1 and COS (q1 + q2) for the levels after.
+// One unit of work (operations.hpp): the expression as the paper writes it. With the
+// trigonometric values where written, the library is called inside the expression.
 template <class F>
-void Controller2Dof<F>::level1() {
-  dq1 = (q1 - q1_old) / DT;  // (e1)
-  dq2 = (q2 - q2_old) / DT;  // (e2)
-  if (options.trig == TrigPlacement::once) {
-    c2 = cos_of(q2);
-    s2 = sin_of(q2);
-    c1 = cos_of(q1);
-    c12 = cos_of(q1 + q2);
-    h11 = (((m1 * (d1 * d1)) + (m2 * (((l1 * l1) + (d2 * d2)) + (((two * l1) * d2) * c2)))) + j1) + j2;  // (e5)
-    h12 = (m2 * ((d2 * d2) + ((l1 * d2) * c2))) + j2;  // (e6)
-    h21 = h12;
-    g2 = ((g * m2) * d2) * c12;  // (e12)
-  } else {
-    h11 = (((m1 * (d1 * d1)) + (m2 * (((l1 * l1) + (d2 * d2)) + (((two * l1) * d2) * cos_of(q2))))) + j1) + j2;
-    h12 = (m2 * ((d2 * d2) + ((l1 * d2) * cos_of(q2)))) + j2;
-    h21 = h12;
-    g2 = ((g * m2) * d2) * cos_of(q1 + q2);
+void Controller2Dof<F>::evaluate(Operation op) {
+  const bool once = options.trig == TrigPlacement::once;
+  switch (op) {
+    // Level 1: (e1), (e2), (e5), (e6), (e12); with trigonometric values computed once, also
+    // COS q2, SIN q2, COS q1 and COS (q1 + q2) for the levels after.
+    case Operation::e1: dq1 = (q1 - q1_old) / DT; break;
+    case Operation::e2: dq2 = (q2 - q2_old) / DT; break;
+    case Operation::cos_q2: c2 = cos_of(q2); break;
+    case Operation::sin_q2: s2 = sin_of(q2); break;
+    case Operation::cos_q1: c1 = cos_of(q1); break;
+    case Operation::cos_q12: c12 = cos_of(q1 + q2); break;
+    case Operation::e5:
+      if (once) h11 = (((m1 * (d1 * d1)) + (m2 * (((l1 * l1) + (d2 * d2)) + (((two * l1) * d2) * c2)))) + j1) + j2;
+      else h11 = (((m1 * (d1 * d1)) + (m2 * (((l1 * l1) + (d2 * d2)) + (((two * l1) * d2) * cos_of(q2))))) + j1) + j2;
+      break;
+    case Operation::e6:
+      if (once) h12 = (m2 * ((d2 * d2) + ((l1 * d2) * c2))) + j2;
+      else h12 = (m2 * ((d2 * d2) + ((l1 * d2) * cos_of(q2)))) + j2;
+      h21 = h12;
+      break;
+    case Operation::e12:
+      if (once) g2 = ((g * m2) * d2) * c12;
+      else g2 = ((g * m2) * d2) * cos_of(q1 + q2);
+      break;
+    // Level 2: (e3), (e4), (e8), (e9), (e10), (e11); c22 = 0.
+    case Operation::e3: a1 = (ddq1d - (kv1 * (dq1 - dq1d))) - (kp1 * (q1 - q1d)); break;
+    case Operation::e4: a2 = (ddq2d - (kv2 * (dq2 - dq2d))) - (kp2 * (q2 - q2d)); break;
+    case Operation::e8:
+      if (once) c11 = (((-m2 * l1) * d2) * dq2) * s2;
+      else c11 = (((-m2 * l1) * d2) * dq2) * sin_of(q2);
+      break;
+    case Operation::e9:
+      if (once) c12v = (((-m2 * l1) * d2) * s2) * (dq1 + dq2);
+      else c12v = (((-m2 * l1) * d2) * sin_of(q2)) * (dq1 + dq2);
+      break;
+    case Operation::e10:
+      if (once) c21 = (((m2 * l1) * d2) * dq1) * s2;
+      else c21 = (((m2 * l1) * d2) * dq1) * sin_of(q2);
+      break;
+    case Operation::e11:
+      if (once) g1 = g2 + ((((m1 * d1) + (m2 * l1)) * g) * c1);
+      else g1 = g2 + ((((m1 * d1) + (m2 * l1)) * g) * cos_of(q1));
+      break;
+    // Level 3: (e16)-(e19).
+    case Operation::e16: A1 = (h11 * a1) + (h12 * a2); break;
+    case Operation::e17: A2 = (h21 * a1) + (h22 * a2); break;
+    case Operation::e18: B1 = (c11 * dq1) + (c12v * dq2); break;
+    case Operation::e19: B2 = c21 * dq1; break;
+    // Level 4: (e20), (e21).
+    case Operation::e20: tau1 = (A1 + B1) + g1; break;
+    case Operation::e21: tau2 = (A2 + B2) + g2; break;
   }
-}
-
-// Level 2: (e3), (e4), (e8), (e9), (e10), (e11).
-template <class F>
-void Controller2Dof<F>::level2() {
-  a1 = (ddq1d - (kv1 * (dq1 - dq1d))) - (kp1 * (q1 - q1d));  // (e3)
-  a2 = (ddq2d - (kv2 * (dq2 - dq2d))) - (kp2 * (q2 - q2d));  // (e4)
-  if (options.trig == TrigPlacement::once) {
-    c11 = (((-m2 * l1) * d2) * dq2) * s2;          // (e8); c22 = 0
-    c12v = (((-m2 * l1) * d2) * s2) * (dq1 + dq2);  // (e9)
-    c21 = (((m2 * l1) * d2) * dq1) * s2;           // (e10)
-    g1 = g2 + ((((m1 * d1) + (m2 * l1)) * g) * c1);  // (e11)
-  } else {
-    c11 = (((-m2 * l1) * d2) * dq2) * sin_of(q2);
-    c12v = (((-m2 * l1) * d2) * sin_of(q2)) * (dq1 + dq2);
-    c21 = (((m2 * l1) * d2) * dq1) * sin_of(q2);
-    g1 = g2 + ((((m1 * d1) + (m2 * l1)) * g) * cos_of(q1));
-  }
-}
-
-// Level 3: (e16)-(e19).
-template <class F>
-void Controller2Dof<F>::level3() {
-  A1 = (h11 * a1) + (h12 * a2);   // (e16)
-  A2 = (h21 * a1) + (h22 * a2);   // (e17)
-  B1 = (c11 * dq1) + (c12v * dq2);  // (e18)
-  B2 = c21 * dq1;                 // (e19)
-}
-
-// Level 4: (e20), (e21).
-template <class F>
-void Controller2Dof<F>::level4() {
-  tau1 = (A1 + B1) + g1;  // (e20)
-  tau2 = (A2 + B2) + g2;  // (e21)
 }
 
 template <class F>
 void Controller2Dof<F>::level(int n) {
-  switch (n) {
-    case 1: level1(); break;
-    case 2: level2(); break;
-    case 3: level3(); break;
-    case 4: level4(); break;
-    default: break;
+  for (const OperationSpec& s : level_operations(n, options.trig)) evaluate(s.op);
+}
+
+template <class F>
+typename Controller2Dof<F>::R& Controller2Dof<F>::variable(Variable v) {
+  switch (v) {
+    case Variable::q1: return q1;
+    case Variable::q2: return q2;
+    case Variable::q1d: return q1d;
+    case Variable::q2d: return q2d;
+    case Variable::dq1d: return dq1d;
+    case Variable::dq2d: return dq2d;
+    case Variable::ddq1d: return ddq1d;
+    case Variable::ddq2d: return ddq2d;
+    case Variable::q1_old: return q1_old;
+    case Variable::q2_old: return q2_old;
+    case Variable::dq1: return dq1;
+    case Variable::dq2: return dq2;
+    case Variable::c1: return c1;
+    case Variable::c2: return c2;
+    case Variable::s2: return s2;
+    case Variable::c12: return c12;
+    case Variable::h11: return h11;
+    case Variable::h12: return h12;
+    case Variable::h21: return h21;
+    case Variable::g2: return g2;
+    case Variable::a1: return a1;
+    case Variable::a2: return a2;
+    case Variable::c11: return c11;
+    case Variable::c12v: return c12v;
+    case Variable::c21: return c21;
+    case Variable::g1: return g1;
+    case Variable::A1: return A1;
+    case Variable::A2: return A2;
+    case Variable::B1: return B1;
+    case Variable::B2: return B2;
+    case Variable::tau1: return tau1;
+    case Variable::tau2: return tau2;
   }
+  return q1;
 }
 
 template <class F>

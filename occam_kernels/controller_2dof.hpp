@@ -9,6 +9,7 @@
 
 #include "emulator/t800/costed.hpp"
 #include "occam_kernels/inmos_maths.hpp"
+#include "occam_kernels/operations.hpp"
 #include "occam_kernels/robot_parameters.hpp"
 
 namespace t800emu::kernels {
@@ -53,18 +54,20 @@ class Controller2Dof {
 
   // The sample arrives by channel input straight into the variables.
   void take_sample(const Sample<F>& s);
-  void level1();  // (e1) (e2) (e5) (e6) (e12)
-  void level2();  // (e3) (e4) (e8) (e9) (e10) (e11)
-  void level3();  // (e16) (e17) (e18) (e19)
-  void level4();  // (e20) (e21)
+  // One unit of work (operations.hpp), and a level: its units in the order written.
+  void evaluate(Operation op);
   void level(int n);
+  void level1() { level(1); }  // (e1) (e2) (e5) (e6) (e12)
+  void level2() { level(2); }  // (e3) (e4) (e8) (e9) (e10) (e11)
+  void level3() { level(3); }  // (e16) (e17) (e18) (e19)
+  void level4() { level(4); }  // (e20) (e21)
   // q(k-1) := q(k), at the end of the period, outside the timed levels.
   void shift_history();
   Torques<F> torques() const { return {tau1.value(), tau2.value()}; }
   t800::Workspace& workspace() { return ws; }
 
-  // For the pipeline and farm mappings: the intermediate values by name.
-  struct Values;
+  // For the farm mapping: a per-period variable by name.
+  R& variable(Variable v);
 
  private:
   R parameter(double v);

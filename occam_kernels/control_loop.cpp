@@ -17,6 +17,7 @@ sim::Task control_loop(occam::Process& p, ControlLoopConfig cfg, occam::Channel<
   // The period in ticks of the clock this priority reads (timer 0 at high, timer 1 at low).
   const double tick_s = 1e-9 * static_cast<double>(p.priority() == occam::Priority::high ? t800::facts::timer0_tick_ns : t800::facts::timer1_tick_ns);
   const auto period_ticks = static_cast<std::uint32_t>(std::llround(cfg.options.period_s / tick_s));
+  record.timer_tick_ns = static_cast<std::uint32_t>(std::llround(tick_s * 1e9));
   std::uint32_t next = 0;
   co_await Timer::read(p, next);  // tim ? next
   Sample<F> sample{};
@@ -65,6 +66,7 @@ sim::Task control_loop(occam::Process& p, ControlLoopConfig cfg, occam::Channel<
     ++record.periods;
     record.latency_sum += latency;
     if (latency > record.latency_worst) record.latency_worst = latency;
+    if (latency > record.cycle_worst) record.cycle_worst = latency;
     if (latency.as_s() > cfg.options.period_s) ++record.deadline_misses;
     record.add_torques(&tau, sizeof tau);
     record.last_torques = {static_cast<double>(tau.tau1), static_cast<double>(tau.tau2)};

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "emulator/sim/time.hpp"
+#include "emulator/t800/cost_table.hpp"
 
 namespace t800emu::kernels {
 
@@ -26,10 +27,16 @@ struct LevelStats {
 
 struct ControlRecord {
   std::array<LevelStats, 4> levels;
+  // The tick of the timer the levels were read with: timer 0 (1 us) at high priority, timer 1
+  // (64 us) at low (t800-timing.md §5).
+  std::uint32_t timer_tick_ns = t800::facts::timer0_tick_ns;
   std::uint64_t periods = 0;
   std::uint64_t deadline_misses = 0;
   sim::Duration latency_worst;
   sim::Duration latency_sum;
+  // The longest time one process of the mapping took over one period's work; no new period can
+  // start sooner, so it bounds the throughput (for one CPU or the farm's master: the latency).
+  sim::Duration cycle_worst;
   std::uint64_t torque_hash = 14695981039346656037ull;  // FNV-1a over the torques' bytes
   std::array<double, 2> last_torques{0, 0};
   double worst_tracking_error = 0;  // rad, |q - q_d| over the run (planning-level quality)

@@ -61,12 +61,14 @@ sim::Task pipeline_stage(occam::Process& p, ControlLoopConfig cfg, int level,
   // The period in ticks of the clock this priority reads (timer 0 at high, timer 1 at low).
   const double tick_s = 1e-9 * static_cast<double>(p.priority() == occam::Priority::high ? t800::facts::timer0_tick_ns : t800::facts::timer1_tick_ns);
   const auto period_ticks = static_cast<std::uint32_t>(std::llround(cfg.options.period_s / tick_s));
+  if (level == 1) record.timer_tick_ns = static_cast<std::uint32_t>(std::llround(tick_s * 1e9));
   std::uint32_t next = 0;
   if (level == 1) co_await occam::Timer::read(p, next);
   Sample<F> sample{};
   HopMessage<F> message{};
   auto& stats = record.levels[static_cast<std::size_t>(level - 1)];
   for (std::uint64_t k = 0; k < cfg.periods; ++k) {
+    sim::Time started;
     if (level == 1) {
       next += period_ticks;
       c.workspace().op(t800::Instr::ldl, 20);
@@ -75,6 +77,7 @@ sim::Task pipeline_stage(occam::Process& p, ControlLoopConfig cfg, int level,
       c.workspace().op(t800::Instr::stl, 20);
       co_await occam::Timer::wait_after(p, next);
       clock.sampled.push_back(p.now());
+      started = p.now();
       co_await sensors->in(p, sample);
       c.take_sample(sample);
       if (k == 0) {
@@ -83,6 +86,7 @@ sim::Task pipeline_stage(occam::Process& p, ControlLoopConfig cfg, int level,
       }
     } else {
       co_await from_previous->in(p, message);
+      started = p.now();
       unpack(c, level - 1, message);
     }
     std::uint32_t t0 = 0, t1 = 0;
@@ -108,6 +112,9 @@ sim::Task pipeline_stage(occam::Process& p, ControlLoopConfig cfg, int level,
       record.last_torques = {static_cast<double>(tau.tau1), static_cast<double>(tau.tau2)};
     }
     c.workspace().op(t800::Instr::j);
+    // This stage's share of a period: from its input to its output done (the next period's
+    // input cannot be taken sooner).
+    if (p.now() - started > record.cycle_worst) record.cycle_worst = p.now() - started;
   }
 }
 

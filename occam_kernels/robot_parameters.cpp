@@ -25,6 +25,11 @@ bool set_robot_parameter(RobotParameters& r, std::string_view name, double value
   return false;
 }
 
+double robot_parameter_minimum(std::string_view name) {
+  // Masses, lengths, inertias and gains are physical magnitudes; only gravity may point up.
+  return name == "g" ? -1e6 : 0.0;
+}
+
 std::vector<std::string> robot_parameter_names() {
   std::vector<std::string> out;
   for (const auto& [n, f] : kFields) out.emplace_back(n);

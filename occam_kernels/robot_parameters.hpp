@@ -37,6 +37,8 @@ struct RobotParameters {
 };
 
 // Sets a parameter by name ("m1", "kp2", ...); false if there is no such parameter.
+// The least value a parameter may take (masses, lengths, inertias and gains are >= 0).
+double robot_parameter_minimum(std::string_view name);
 bool set_robot_parameter(RobotParameters& r, std::string_view name, double value);
 // Names in a stable order, for --help and error messages.
 std::vector<std::string> robot_parameter_names();

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "emulator/net/topology.hpp"
+#include "emulator/report/comparison.hpp"
 #include "emulator/report/run_summary.hpp"
 #include "emulator/t800/cost_table.hpp"
 #include "tools/app/run.hpp"
@@ -24,6 +25,7 @@ namespace {
 constexpr int kOk = 0, kEmulationError = 1, kUsageError = 2;
 
 const char* kUsage = R"(usage: t800emu [run] [TOPOLOGY] [options]
+       t800emu compare TOPOLOGY TOPOLOGY... [options]
        t800emu costs
        t800emu --help | --version
 
@@ -31,6 +33,8 @@ With no topology, runs the embedded default: the paper's case study (topologies/
 the 2-DOF inverse-dynamics controller on one T800-20 with on-chip RAM, 1 ms period.
 
   run TOPOLOGY   emulate the network a topology file describes and report its timings
+  compare A B... run each topology with the same options; one table, the speedup of each
+                 relative to the first (worst latency) and a one-line conclusion
   costs          print the T800 cost table (every cycle count and its source)
 )";
 
@@ -117,7 +121,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> words;
   if (vm.count("words")) words = vm["words"].as<std::vector<std::string>>();
   std::string command = "run";
-  if (!words.empty() && (words[0] == "run" || words[0] == "costs")) {
+  if (!words.empty() && (words[0] == "run" || words[0] == "costs" || words[0] == "compare")) {
     command = words[0];
     words.erase(words.begin());
   }
@@ -135,8 +139,12 @@ int main(int argc, char** argv) {
     }
     text = cost_table_text();
   } else {
-    if (words.size() > 1) {
-      fmt::print(stderr, "t800emu: error: run takes one topology file, got {}\n", words.size());
+    if (command == "run" && words.size() > 1) {
+      fmt::print(stderr, "t800emu: error: run takes one topology file, got {} (to set several side by side: t800emu compare)\n", words.size());
+      return kUsageError;
+    }
+    if (command == "compare" && words.size() < 2) {
+      fmt::print(stderr, "t800emu: error: compare takes two or more topology files, got {}\n", words.size());
       return kUsageError;
     }
     app::RunOptions options;
@@ -152,17 +160,32 @@ int main(int argc, char** argv) {
       }
       options.max_time_s = t;
     }
+    std::string current;  // the topology being emulated, for messages
     try {
-      const net::Topology topology = words.empty()
-                                         ? net::parse_topology(app::default_topology_text(), app::kDefaultTopologyName)
-                                         : net::load_topology(words[0]);
-      const report::RunSummary summary = app::run_topology(topology, options);
-      text = format == "json" ? report::format_json(summary) : report::format_text(summary);
+      if (command == "compare") {
+        // Every file is read and checked before any is emulated: input errors cost no time.
+        std::vector<net::Topology> topologies;
+        for (const auto& w : words) topologies.push_back(net::load_topology(w));
+        std::vector<report::RunSummary> runs;
+        for (const auto& t : topologies) {
+          current = t.file;
+          runs.push_back(app::run_topology(t, options));
+        }
+        const auto compared = report::compare(std::move(runs));
+        text = format == "json" ? report::format_comparison_json(compared) : report::format_comparison_text(compared);
+      } else {
+        const net::Topology topology = words.empty()
+                                           ? net::parse_topology(app::default_topology_text(), app::kDefaultTopologyName)
+                                           : net::load_topology(words[0]);
+        const report::RunSummary summary = app::run_topology(topology, options);
+        text = format == "json" ? report::format_json(summary) : report::format_text(summary);
+      }
     } catch (const net::TopologyError& e) {
       fmt::print(stderr, "{}\n", e.what());
       return kUsageError;
     } catch (const app::EmulationError& e) {
-      fmt::print(stderr, "t800emu: {}\n", e.what());
+      if (command == "compare") fmt::print(stderr, "t800emu: {}: {}\n", current, e.what());
+      else fmt::print(stderr, "t800emu: {}\n", e.what());
       return kEmulationError;
     }
   }

@@ -61,7 +61,14 @@ sim::Task Alt::select(Process& p, int& chosen) {
       names += std::string(names.empty() ? "" : ", ") + "timer AFTER " + std::to_string(*earliest);
     }
     if (!has_timer && names.empty()) names = "no enabled guard (STOP)";
-    co_await p.block(WaitState::Kind::alt, names);
+    // A writer (or a link byte) that arrived while the enables were being spent has not
+    // seen this process waiting: altwt finds the ALT ready instead of descheduling.
+    bool arrived = false;
+    for (const auto& g : guards_) {
+      if (g.enabled && g.kind == Guard::Kind::input && g.channel->output_waiting()) arrived = true;
+    }
+    if (!arrived) co_await p.block(WaitState::Kind::alt, names);
+    else if (earliest) where.cancel_wake(p);
   }
 
   // Disable, in textual order; the first ready guard is selected.

@@ -27,6 +27,7 @@ class Alt {
   static Guard skip(bool enabled = true) { return {Guard::Kind::skip, nullptr, 0, enabled}; }
 
   Alt(std::initializer_list<Guard> guards) : guards_(guards) {}
+  explicit Alt(std::vector<Guard> guards) : guards_(std::move(guards)) {}  // a replicated ALT
 
   // Waits until a guard is ready and sets `chosen` to its index. An ALT with no enabled guard
   // behaves as STOP (occam 2): the process blocks forever, which a deadlock report will show.

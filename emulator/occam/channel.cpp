@@ -11,12 +11,12 @@ void ChannelBase::set_external_ready(bool r) {
   }
 }
 
-sim::Task ChannelBase::output_bytes(Process& p, const void* src) {
+sim::Task ChannelBase::output_bytes(Process& p, const void* src, std::uint32_t bytes) {
   if (transport_ != nullptr) {
-    co_await transport_->output(p, *this, src, bytes_);
+    co_await transport_->output(p, *this, src, bytes);
     co_return;
   }
-  p.charge(Operation::output, bytes_);
+  p.charge(Operation::output, bytes);
   co_await p.spend();
   if (writer_ != nullptr) throw std::logic_error("two processes output to channel " + name_);
   if (reader_ != nullptr) {
@@ -35,12 +35,12 @@ sim::Task ChannelBase::output_bytes(Process& p, const void* src) {
   co_await p.block(WaitState::Kind::channel_output, name_);
 }
 
-sim::Task ChannelBase::input_bytes(Process& p, void* dst) {
+sim::Task ChannelBase::input_bytes(Process& p, void* dst, std::uint32_t bytes) {
   if (transport_ != nullptr) {
-    co_await transport_->input(p, *this, dst, bytes_);
+    co_await transport_->input(p, *this, dst, bytes);
     co_return;
   }
-  p.charge(Operation::input, bytes_);
+  p.charge(Operation::input, bytes);
   co_await p.spend();
   if (reader_ != nullptr) throw std::logic_error("two processes input from channel " + name_);
   if (writer_ != nullptr) {

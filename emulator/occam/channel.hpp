@@ -47,8 +47,10 @@ class ChannelBase {
   std::uint64_t messages = 0;  // completed communications, for reports
 
  protected:
-  sim::Task output_bytes(Process& p, const void* src);
-  sim::Task input_bytes(Process& p, void* dst);
+  // bytes: this communication's length on the wire (an occam counted array, n::a, sends
+  // fewer than the largest message); both ends must agree, as in occam.
+  sim::Task output_bytes(Process& p, const void* src, std::uint32_t bytes);
+  sim::Task input_bytes(Process& p, void* dst, std::uint32_t bytes);
   virtual void copy(void* dst, const void* src) const = 0;
 
  private:
@@ -71,12 +73,15 @@ class Channel final : public ChannelBase {
  public:
   explicit Channel(std::string name, std::uint32_t bytes = sizeof(T))
       : ChannelBase(std::move(name), bytes) {}
-  sim::Task out(Process& p, T value) { return send(p, std::move(value)); }
-  sim::Task in(Process& p, T& dst) { return input_bytes(p, &dst); }
+  sim::Task out(Process& p, T value) { return send(p, std::move(value), message_bytes()); }
+  sim::Task in(Process& p, T& dst) { return input_bytes(p, &dst, message_bytes()); }
+  // A communication of the first `bytes` of T (at most message_bytes()).
+  sim::Task out(Process& p, T value, std::uint32_t bytes) { return send(p, std::move(value), bytes); }
+  sim::Task in(Process& p, T& dst, std::uint32_t bytes) { return input_bytes(p, &dst, bytes); }
 
  private:
   // The value lives in this coroutine's frame until the reader has copied it.
-  sim::Task send(Process& p, T value) { co_await output_bytes(p, &value); }
+  sim::Task send(Process& p, T value, std::uint32_t bytes) { co_await output_bytes(p, &value, bytes); }
   void copy(void* dst, const void* src) const override {
     *static_cast<T*>(dst) = *static_cast<const T*>(src);
   }

@@ -25,7 +25,7 @@ std::string format_text(const RunSummary& s) {
   line(fmt::format("  {} periods of {:.0f} us, {:.3f} s emulated", s.periods, s.period_us, s.emulated_s));
   line("");
   if (!s.levels.empty()) {
-    line("level   timer 0 (mean)   ticks     exact        paper    difference (timer 0 - paper)");
+    line(fmt::format("level   {} (mean)   ticks     exact        paper    difference ({} - paper)", s.level_timer, s.level_timer));
     for (const auto& l : s.levels) {
       line(fmt::format("{:<7} {:>10.3f} us   {:>3}..{:<3}  {:>8.3f} us  {:>6}   {}", l.level, l.timer_us_mean,
                        l.ticks_min, l.ticks_max, l.exact_us_mean,
@@ -47,6 +47,10 @@ std::string format_text(const RunSummary& s) {
   for (const auto& l : s.links) {
     line(fmt::format("link {} at {} Mbit/s: {} bytes, busy {:.2f}%", l.name, l.mbit_per_s, l.bytes, 100 * l.busy_share));
   }
+  if (!s.links.empty()) {
+    line(fmt::format("communication {:.1f}% / computation {:.1f}% of the busy time of links and processors",
+                     100 * s.communication_share, 100 * (1 - s.communication_share)));
+  }
   line(fmt::format("torques (last period): tau1 = {:.6g} N m, tau2 = {:.6g} N m; torque hash {:016x}", s.last_torques[0],
                    s.last_torques[1], s.torque_hash));
   line(fmt::format("tracking: worst |q - q_d| = {:.6f} rad", s.worst_tracking_error_rad));
@@ -63,6 +67,7 @@ std::string format_json(const RunSummary& s) {
   j["parameters"] = s.parameters;
   j["period_us"] = s.period_us;
   j["periods"] = s.periods;
+  j["level_timer"] = s.level_timer;
   auto& levels = j["levels"] = nlohmann::ordered_json::array();
   for (const auto& l : s.levels) {
     nlohmann::ordered_json o;
@@ -91,6 +96,7 @@ std::string format_json(const RunSummary& s) {
   for (const auto& l : s.links) {
     links.push_back({{"name", l.name}, {"mbit_per_s", l.mbit_per_s}, {"bytes", l.bytes}, {"busy_share", l.busy_share}});
   }
+  j["communication_share"] = s.communication_share;
   j["emulated_s"] = s.emulated_s;
   j["torques"] = {s.last_torques[0], s.last_torques[1]};
   j["torque_hash"] = fmt::format("{:016x}", s.torque_hash);

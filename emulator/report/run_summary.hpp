@@ -11,7 +11,7 @@ namespace t800emu::report {
 
 struct LevelSummary {
   int level = 0;
-  double timer_us_mean = 0;   // timer 0 ticks between the reads around the level, mean
+  double timer_us_mean = 0;   // timer ticks between the reads around the level, mean, in us
   std::uint32_t ticks_min = 0, ticks_max = 0;
   double exact_us_mean = 0;   // the emulated time between the two reads, exactly
   std::optional<double> paper_us;
@@ -42,6 +42,7 @@ struct RunSummary {
   std::string parameters;    // VAL / variables
   double period_us = 1000;
   std::uint64_t periods = 0;
+  std::string level_timer = "timer 0";  // the timer the levels were read with (timer 1 at low priority)
   std::vector<LevelSummary> levels;
   double total_timer_us = 0, total_exact_us = 0;
   std::optional<double> paper_total_us;
@@ -50,6 +51,9 @@ struct RunSummary {
   std::uint64_t deadline_misses = 0;
   std::vector<ProcessorSummary> processors;
   std::vector<LinkSummary> links;
+  // Of all the resource time the run used, the share the links spent moving bytes: summed link
+  // busy time over summed link and processor busy time (0 on one CPU).
+  double communication_share = 0;
   double emulated_s = 0;
   std::array<double, 2> last_torques{0, 0};
   std::uint64_t torque_hash = 0;

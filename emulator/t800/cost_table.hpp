@@ -13,7 +13,7 @@ enum class Instr : std::uint8_t {
   // direct functions (t800-timing.md §2a)
   j, ldlp, ldnl, ldc, ldnlp, ldl, adc, call, cj_taken, cj_not_taken, ajw, eqc, stl, stnl,
   // operations (§2b)
-  rev, add, sub, diff, sum, and_, or_, xor_, not_, gt, mul, div, rem, ldpi, ret, dup,
+  rev, add, sub, diff, sum, and_, or_, xor_, not_, gt, mul, div, rem, ldpi, ret, dup, wsub,
   prod_base, shl_base, shr_base, lsum, ldiff, lmul, ldiv, norm_base, lshl_base, lshr_base,
   xdble, csngl, mint, ldtimer, tin_past, tin_wait, alt, talt, altend, altwt_ready, altwt_wait,
   taltwt_ready, taltwt_wait, enbc_ready, enbc_not_ready, enbs, enbt, disc, diss, dist,
@@ -71,6 +71,7 @@ inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> k
     {"ldpi", 3, 2, 0, "T4NB 2 + pfix (opr #1B)", 'M'},
     {"ret", 6, 2, 0, "T4NB 5 + pfix (opr #20)", 'M'},
     {"dup", 2, 2, 0, "T4NB 1 + pfix (opr #5A)", 'M'},
+    {"wsub", 2, 1, 0, "T4NB §2b (opr #A); t800-timing.md §2b", 'M'},
     {"prod (+b)", 4, 1, 0, "T4NB b+4, b = highest set bit of A (opr 8)", 'M'},
     {"shl (+n)", 3, 2, 0, "T4NB n+2 + pfix (opr #41)", 'M'},
     {"shr (+n)", 3, 2, 0, "T4NB n+2 + pfix (opr #40)", 'M'},

@@ -73,9 +73,16 @@ Settings settings_from(const net::Topology& t, const RunOptions& o) {
     else if (p.name == "error.checks") {
       opt.compile.error_checks = parse_choice<bool>("error.checks", p.value, p.where, {{"on", true}, {"off", false}});
     } else if (p.name == "max.time.s") s.max_time_s = parse_number(p, 1e-6, 1e5);
-    else if (!kernels::set_robot_parameter(s.loop.robot, p.name, parse_number(p, -1e6, 1e6))) {
+    else if (kernels::RobotParameters probe; !kernels::set_robot_parameter(probe, p.name, 0)) {
       throw TopologyError(p.where, fmt::format("unknown PARAM '{}'", p.name));
+    } else {
+      kernels::set_robot_parameter(s.loop.robot, p.name, parse_number(p, kernels::robot_parameter_minimum(p.name), 1e6));
     }
+  }
+  if (!(s.loop.robot.m2() > 0)) {
+    // d2 = (mL2 dL2 + M l2) / m2: link 2 with its load must have a mass.
+    const ParamSpec* at = t.find_param("M") ? t.find_param("M") : t.find_param("mL2");
+    throw TopologyError(at ? at->where : t.program_where, "PARAM mL2 + M must be > 0 (link 2 with its load needs a mass)");
   }
   if (o.periods) {
     if (*o.periods < 1 || *o.periods > kMaxPeriods) {
@@ -137,11 +144,13 @@ report::RunSummary run_topology(const net::Topology& topology, const RunOptions&
   r.period_us = s.loop.options.period_s * 1e6;
   r.periods = record.periods;
   const double n = record.periods > 0 ? static_cast<double>(record.periods) : 1.0;
+  const double tick_us = record.timer_tick_ns / 1000.0;
+  r.level_timer = record.timer_tick_ns == t800::facts::timer0_tick_ns ? "timer 0" : "timer 1";
   for (int i = 0; i < 4; ++i) {
     const auto& l = record.levels[static_cast<std::size_t>(i)];
     report::LevelSummary ls;
     ls.level = i + 1;
-    ls.timer_us_mean = static_cast<double>(l.ticks_sum) / n;
+    ls.timer_us_mean = static_cast<double>(l.ticks_sum) * tick_us / n;
     ls.ticks_min = record.periods ? l.ticks_min : 0;
     ls.ticks_max = l.ticks_max;
     ls.exact_us_mean = l.exact_sum.as_us() / n;
@@ -153,14 +162,14 @@ report::RunSummary run_topology(const net::Topology& topology, const RunOptions&
   r.paper_total_us = kernels::paper::total_us;
   r.latency_worst_us = record.latency_worst.as_us();
   r.latency_mean_us = record.latency_sum.as_us() / n;
-  r.throughput_per_s = r.latency_worst_us > 0 ? 1e6 / r.latency_worst_us : 0;
+  r.throughput_per_s = record.cycle_worst.ps() > 0 ? 1.0 / record.cycle_worst.as_s() : 0;
   r.deadline_misses = record.deadline_misses;
   r.emulated_s = network.kernel().now().since_start().as_s();
   const sim::Duration elapsed = network.kernel().now().since_start();
   for (const auto& cpu : network.processors()) {
     report::ProcessorSummary p;
     p.name = cpu->name();
-    p.type = "T800-" + cpu->clock().grade();
+    p.type = topology.nodes[r.processors.size()].type + "-" + cpu->clock().grade();
     p.memory = memory_text(cpu->memory());
     const double e = static_cast<double>(elapsed.ps() > 0 ? elapsed.ps() : 1);
     p.busy_share = static_cast<double>(cpu->busy().ps()) / e;
@@ -180,6 +189,12 @@ report::RunSummary run_topology(const net::Topology& topology, const RunOptions&
       r.links.push_back(l);
     }
   }
+  double cpu_busy = 0, link_busy = 0;
+  for (const auto& cpu : network.processors()) cpu_busy += static_cast<double>(cpu->busy().ps());
+  for (const auto& conn : network.connections()) {
+    for (const auto side : {link::Side::a, link::Side::b}) link_busy += static_cast<double>(conn.link->busy(side).ps());
+  }
+  r.communication_share = link_busy + cpu_busy > 0 ? link_busy / (link_busy + cpu_busy) : 0;
   r.last_torques = record.last_torques;
   r.torque_hash = record.torque_hash;
   r.worst_tracking_error_rad = record.worst_tracking_error;

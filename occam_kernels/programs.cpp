@@ -262,7 +262,9 @@ class FarmProgram final : public ProgramInstance {
 std::vector<std::string> program_names() { return {"single", "pipeline", "farm"}; }
 
 std::unique_ptr<ProgramInstance> build_program(const net::Topology& topology, net::Network& network,
-                                               const ControlLoopConfig& config, ControlRecord& record) {
+                                               const ControlLoopConfig& config, ControlRecord& record,
+                                               const ProgramTable& extra) {
+  if (const auto it = extra.find(topology.program); it != extra.end()) return it->second(topology, network, config, record);
   const bool real64 = config.options.precision == Precision::real64;
   if (topology.program == "single") {
     if (real64) return std::make_unique<SingleProgram<double>>(topology, network, config, record);

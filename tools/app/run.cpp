@@ -113,7 +113,7 @@ report::RunSummary run_topology(const net::Topology& topology, const RunOptions&
   const Settings s = settings_from(topology, options);
   net::Network network(topology);
   kernels::ControlRecord record;
-  auto program = kernels::build_program(topology, network, s.loop, record);
+  auto program = kernels::build_program(topology, network, s.loop, record, options.programs);
 
   // A run that has not finished by this emulated time is stopped: twice the periods asked for,
   // or the user's bound.

@@ -7,6 +7,7 @@
 
 #include "emulator/net/topology.hpp"
 #include "emulator/report/run_summary.hpp"
+#include "occam_kernels/programs.hpp"
 
 namespace t800emu::app {
 
@@ -17,6 +18,7 @@ struct RunOptions {
   std::optional<std::string> trig;        // once | where-written
   std::optional<std::string> parameters;  // VAL | variables
   std::optional<double> max_time_s;       // stop a runaway emulation
+  kernels::ProgramTable programs;          // programs besides the shipped ones (tests)
 };
 
 // The emulated program failed: deadlock, a process threw, the time bound was reached.

@@ -1,0 +1,27 @@
+# Networks (issue 3): every mapping computes the single CPU's torques, the farm's protocol
+# moves the bytes its layout says, farm topologies that cannot be built are refused, the
+# classic deadlocks are reported, and `t800emu compare` works from the command line.
+add_executable(networks_tests main.cpp mapping_tests.cpp farm_tests.cpp deadlock_tests.cpp compare_tests.cpp)
+target_link_libraries(networks_tests PRIVATE t800emu_app Catch2::Catch2)
+target_compile_definitions(networks_tests PRIVATE T800EMU_TOPOLOGY_DIR="${PROJECT_SOURCE_DIR}/topologies"
+                                                  T800EMU_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad")
+catch_discover_tests(networks_tests)
+
+# The command line, with exit codes (tests/cli/expect_exit.sh).
+set(EXPECT_EXIT sh ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.sh)
+set(BIN $<TARGET_FILE:t800emu>)
+set(TOP ${PROJECT_SOURCE_DIR}/topologies)
+function(network_cli_test name code)
+  add_test(NAME networks.cli.${name} COMMAND ${EXPECT_EXIT} ${code} ${ARGN})
+endfunction()
+network_cli_test(compare_table 0 -o "^single\\.top +single +1 " -o "^farm7\\.top +farm +8 " -o "^conclusion: .*fastest is single\\.top"
+                 -- ${BIN} compare ${TOP}/single.top ${TOP}/pipeline4.top ${TOP}/farm3.top ${TOP}/farm7.top --periods 20)
+network_cli_test(compare_one_file 2 -e "compare takes two or more topology files, got 1" -- ${BIN} compare ${TOP}/single.top)
+network_cli_test(compare_bad_file 2 -e "worker_gap\\.top:[0-9]+:[0-9]+: .*worker\\[1\\]"
+                 -- ${BIN} compare ${TOP}/single.top ${CMAKE_CURRENT_SOURCE_DIR}/bad/worker_gap.top)
+network_cli_test(run_farm 0 -o "program farm" -o "^link master\\.link2 -> worker\\[0\\]\\.link1 at 20 Mbit/s" -o "^communication "
+                 -- ${BIN} run ${TOP}/farm3.top --periods 5)
+# Farm topologies that do not fit the program: exit 2 with the file, line and column.
+foreach(bad worker_gap worker_on_master unreachable_worker worker_twice no_master unknown_process two_on_node)
+  network_cli_test(bad_${bad} 2 -e "${bad}\\.top:[0-9]+:[0-9]+: " -- ${BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/bad/${bad}.top)
+endforeach()

@@ -1,0 +1,40 @@
+// Every mapping runs the same expressions in the same precision, so it must produce the single
+// CPU's torques bit for bit (issue 3). The torque hash is FNV-1a over every period's torque
+// bytes, so equal hashes over 200 closed-loop periods mean equal torques every period (the
+// robot's path depends on them, so one wrong bit would also change every later sample).
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "emulator/net/topology.hpp"
+#include "tools/app/run.hpp"
+
+using namespace t800emu;
+
+namespace {
+report::RunSummary run(const std::string& file, const std::string& precision, const std::string& trig) {
+  app::RunOptions o;
+  o.periods = 200;
+  o.precision = precision;
+  o.trig = trig;
+  return app::run_topology(net::load_topology(std::string(T800EMU_TOPOLOGY_DIR) + "/" + file), o);
+}
+}  // namespace
+
+TEST_CASE("pipeline and farms compute the single CPU's torques, bit for bit", "[networks][torques]") {
+  const auto precision = GENERATE(as<std::string>{}, "REAL32", "REAL64");
+  const auto trig = GENERATE(as<std::string>{}, "once", "where-written");
+  const report::RunSummary single = run("single.top", precision, trig);
+  REQUIRE(single.periods == 200);
+  for (const char* file : {"pipeline4.top", "farm3.top", "farm7.top", "tree7.top"}) {
+    CAPTURE(file, precision, trig);
+    const report::RunSummary other = run(file, precision, trig);
+    CHECK(other.periods == 200);
+    CHECK(other.torque_hash == single.torque_hash);
+    CHECK(other.last_torques == single.last_torques);
+  }
+}
+
+TEST_CASE("the two precisions give different torque bits (the identity above is not vacuous)", "[networks][torques]") {
+  CHECK(run("farm3.top", "REAL32", "once").torque_hash != run("farm3.top", "REAL64", "once").torque_hash);
+}

@@ -107,7 +107,7 @@ inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> k
     {"runp", 11, 2, 0, "T4NB 10 + pfix", 'M'},
     {"in (+2w)", 19, 1, 0, "T4NB 2w+19, w = words (opr 7)", 'M'},
     {"out (+2w)", 19, 1, 0, "T4NB 2w+19, w = words (opr 11)", 'M'},
-    {"outword", 24, 2, 0, "T4NB 23 + pfix (DZ says 25); see cost-model.md: opr #F needs no pfix, to fix", 'L'},
+    {"outword", 23, 1, 0, "T4NB 23 (DZ says 25); opr #F, one byte: no pfix (t800-timing.md §1)", 'L'},
     {"testerr", 3, 2, 0, "T4NB 2 + pfix", 'M'},
     {"fpldnlsn", 3, 2, 1, "T4NB §4 2 + pfix", 'M'},
     {"fpldnldb", 4, 2, 2, "T4NB §4 3 + pfix", 'M'},

@@ -62,9 +62,11 @@ Task receive_int_on(Process& p, Channel<int>& c, int& value, Time& done) {
 TEST_CASE("a word message costs ldl ldl outword to send and ldlp ldl ldc in to receive", "[channel][cost]") {
   Kernel k;
   Processor cpu(k, "cpu", Clock::mhz20());
-  // out of 4 bytes = ldl + ldl + outword = 2 + 2 + 24 = 28 cycles
+  // out of 4 bytes = ldl + ldl + outword = 2 + 2 + 23 = 27 cycles: outword is opr #F, a one-byte
+  // instruction, so it carries no pfix (t800-timing.md §1); T4NB lists it at 23 (§2b)
   CHECK(cpu.cycles(Operation::output, 4) == 2 * cyc(Instr::ldl) + cyc(Instr::outword));
-  CHECK(costs::out_word() == 28);
+  CHECK(cyc(Instr::outword) == 23);
+  CHECK(costs::out_word() == 27);
   // in of 4 bytes = ldlp + ldl + ldc + in(+2w), w = 1 = 1 + 2 + 1 + 19 + 2 = 25 cycles
   CHECK(cpu.cycles(Operation::input, 4) == costs::in_word());
   CHECK(costs::in_word() == 25);
@@ -85,7 +87,7 @@ TEST_CASE("a rendezvous completes when the writer arrives after a waiting reader
   Time sent, received;
   int value = 0;
   // The reader on b arrives first: in = 25 cycles, waits from 1.25 us.
-  // The writer on a computes 100 cycles (5 us), then out = 28 cycles: arrives at 128 cycles = 6.4 us,
+  // The writer on a computes 100 cycles (5 us), then out = 27 cycles: arrives at 127 cycles = 6.35 us,
   // copies the message and reschedules the reader, which therefore also resumes at 6.4 us.
   Process& w = a.create("writer", Priority::high);
   a.start(w, send(w, c, 42, 100, sent));
@@ -95,7 +97,7 @@ TEST_CASE("a rendezvous completes when the writer arrives after a waiting reader
   CHECK(value == 42);
   CHECK(sent == at_cycles20(100 + costs::out_word()));
   CHECK(received == at_cycles20(100 + costs::out_word()));
-  CHECK(sent == at_ns(6'400));
+  CHECK(sent == at_ns(6'350));
   CHECK(c.messages == 1);
 }
 
@@ -106,7 +108,7 @@ TEST_CASE("a rendezvous completes when the reader arrives after a waiting writer
   Channel<int> c{"c"};
   Time sent, received;
   int value = 0;
-  // The writer on a arrives first: out = 28 cycles, waits from 1.4 us.
+  // The writer on a arrives first: out = 27 cycles, waits from 1.35 us.
   // The reader on b computes 100 cycles, then in = 25 cycles: arrives at 125 cycles = 6.25 us,
   // copies and reschedules the writer: both go on at 6.25 us.
   Process& w = a.create("writer", Priority::high);
@@ -126,10 +128,10 @@ TEST_CASE("on one processor the first to arrive resumes only when the second des
   Channel<int> c{"c"};
   Time sent, received, reader_done;
   int value = 0;
-  // writer (started first): out = 28 cycles, waits from 1.4 us.
-  // reader: in = 25 cycles, completes the rendezvous at 28 + 25 = 53 cycles = 2.65 us, and goes on
-  // computing 100 cycles (high priority is not timesliced) until 153 cycles = 7.65 us.
-  // The writer was rescheduled at 2.65 us but gets the CPU only when the reader ends, at 7.65 us.
+  // writer (started first): out = 27 cycles, waits from 1.35 us.
+  // reader: in = 25 cycles, completes the rendezvous at 27 + 25 = 52 cycles = 2.6 us, and goes on
+  // computing 100 cycles (high priority is not timesliced) until 152 cycles = 7.6 us.
+  // The writer was rescheduled at 2.6 us but gets the CPU only when the reader ends, at 7.6 us.
   Process& w = cpu.create("writer", Priority::high);
   cpu.start(w, send(w, c, 5, 0, sent));
   Process& r = cpu.create("reader", Priority::high);
@@ -137,10 +139,10 @@ TEST_CASE("on one processor the first to arrive resumes only when the second des
   CHECK(k.run() == Kernel::Outcome::finished);
   CHECK(value == 5);
   CHECK(received == at_cycles20(costs::out_word() + costs::in_word()));
-  CHECK(received == at_ns(2'650));
+  CHECK(received == at_ns(2'600));
   CHECK(reader_done == at_cycles20(costs::out_word() + costs::in_word() + 100));
   CHECK(sent == reader_done);
-  CHECK(sent == at_ns(7'650));
+  CHECK(sent == at_ns(7'600));
 }
 
 TEST_CASE("the environment's processes take no time, so only the transputer's costs count", "[channel][environment]") {
@@ -150,7 +152,7 @@ TEST_CASE("the environment's processes take no time, so only the transputer's co
   Channel<int> to_device{"actuator"};
   Time sent, received;
   int value = 0;
-  // The device waits at once (no cost); the controller's out completes after 28 cycles = 1.4 us.
+  // The device waits at once (no cost); the controller's out completes after 27 cycles = 1.35 us.
   Process& d = env.create("device", Priority::high);
   env.start(d, receive_int_on(d, to_device, value, received));
   Process& p = cpu.create("controller", Priority::low);
@@ -206,7 +208,7 @@ TEST_CASE("a second process outputting on a busy channel is an error naming the 
   Processor b(k, "b", Clock::mhz20());
   Channel<int> c{"c"};
   Time t1, t2;
-  // w1 waits on c from 1.4 us; w2 arrives at 100 + 28 cycles and finds a writer already there.
+  // w1 waits on c from 1.35 us; w2 arrives at 100 + 27 cycles and finds a writer already there.
   Process& w1 = a.create("w1", Priority::high);
   a.start(w1, send(w1, c, 1, 0, t1));
   Process& w2 = b.create("w2", Priority::high);

@@ -34,7 +34,7 @@ inline std::uint64_t cyc(Instr i) { return t800emu::t800::info(i).cycles; }
 
 // The instruction sequences the occam primitives stand for (docs: t800-timing.md §2, §8).
 namespace costs {
-// out of 4 bytes = ldl + ldl + outword = 2 + 2 + 24 = 28 cycles
+// out of 4 bytes = ldl + ldl + outword = 2 + 2 + 23 = 27 cycles (outword is opr #F: one byte, no pfix)
 inline std::uint64_t out_word() { return 2 * cyc(Instr::ldl) + cyc(Instr::outword); }
 // in of 4 bytes = ldlp + ldl + ldc + in(+2w), w = 1 = 1 + 2 + 1 + 19 + 2 = 25 cycles
 inline std::uint64_t in_word() { return cyc(Instr::ldlp) + cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::in_base) + 2; }

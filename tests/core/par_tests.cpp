@@ -133,14 +133,14 @@ TEST_CASE("branches of a PAR communicate over a channel and join when both have 
   cpu.start(m, producer_consumer(m, c, log));
   CHECK(k.run() == Kernel::Outcome::finished);
   CHECK(log.value == 42);
-  // Parent: 2 startp = 28 cycles. Producer: out 28 cycles, waits at 56 cycles (2.8 us).
-  // Consumer: in 25 cycles, completes at 81 cycles (4.05 us), endp 14 -> 95 cycles, ends.
-  // Producer resumes at 95 cycles (4.75 us), endp 14 -> 109 cycles: the parent goes on at 5.45 us.
+  // Parent: 2 startp = 28 cycles. Producer: out 27 cycles, waits at 55 cycles (2.75 us).
+  // Consumer: in 25 cycles, completes at 80 cycles (4 us), endp 14 -> 94 cycles, ends.
+  // Producer resumes at 94 cycles (4.7 us), endp 14 -> 108 cycles: the parent goes on at 5.4 us.
   const std::uint64_t start = 2 * costs::startp();
   CHECK(log.received == at_cycles20(start + costs::out_word() + costs::in_word()));
   CHECK(log.sent == at_cycles20(start + costs::out_word() + costs::in_word() + costs::endp()));
   CHECK(log.parent_done == at_cycles20(start + costs::out_word() + costs::in_word() + 2 * costs::endp()));
-  CHECK(log.parent_done == at_ns(5'450));
+  CHECK(log.parent_done == at_ns(5'400));
 }
 
 TEST_CASE("an exception in a PAR branch is reported with the branch's name", "[par][error]") {

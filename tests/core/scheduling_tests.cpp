@@ -256,9 +256,9 @@ TEST_CASE("a high-priority process readied by a low one's output takes over at t
   Channel<int> c{"c"};
   int value = 0;
   Time got, sent, done;
-  // h: in (25 cycles), waits from 1.25 us. l: out (28 cycles) completes at 53 cycles = 2.65 us and
+  // h: in (25 cycles), waits from 1.25 us. l: out (27 cycles) completes at 52 cycles = 2.6 us and
   // makes h ready while l is running its own code; l gives way when it next spends: h runs after
-  // the preemption latency, at 2.65 + 0.95 = 3.6 us; l does its 100 cycles after that, to 8.6 us.
+  // the preemption latency, at 2.6 + 0.95 = 3.55 us; l does its 100 cycles after that, to 8.55 us.
   Process& h = cpu.create("h", Priority::high);
   cpu.start(h, receive(h, c, value, 0, got));
   Process& l = cpu.create("l", Priority::low);
@@ -267,7 +267,7 @@ TEST_CASE("a high-priority process readied by a low one's output takes over at t
   CHECK(value == 17);
   CHECK(sent == at_cycles20(costs::in_word() + costs::out_word()));
   CHECK(got == sent + cycles20(costs::preempt()));
-  CHECK(got == at_ns(3'600));
+  CHECK(got == at_ns(3'550));
   CHECK(done == got + cycles20(100));
   CHECK(cpu.preemptions() == 1);
 }
@@ -378,10 +378,11 @@ TEST_CASE("a burst is converted to time once, so 7 cycles at 17.5 MHz last exact
 TEST_CASE("the same code takes fewer picoseconds on a faster speed grade", "[scheduling][clock]") {
   struct Grade {
     const char* mhz;
-    std::int64_t ps_per_28_cycles;  // out of a word: 28 cycles = round(28 x 400 000 / k) ps
+    std::int64_t ps_per_27_cycles;  // out of a word: 27 cycles = round(27 x 400 000 / k) ps
   };
-  const Grade g = GENERATE(Grade{"17.5", 1'600'000}, Grade{"20", 1'400'000}, Grade{"25", 1'120'000},
-                           Grade{"30", 933'333}, Grade{"35", 800'000});
+  const Grade g = GENERATE(Grade{"17.5", 1'542'857},  // 10 800 000 / 7 = 1 542 857.14
+                           Grade{"20", 1'350'000}, Grade{"25", 1'080'000}, Grade{"30", 900'000},
+                           Grade{"35", 771'429});     // 10 800 000 / 14 = 771 428.57
   CAPTURE(g.mhz);
   Kernel k;
   Processor cpu(k, "cpu", *Clock::from_speed_grade(g.mhz));
@@ -394,7 +395,7 @@ TEST_CASE("the same code takes fewer picoseconds on a faster speed grade", "[sch
   Process& p = cpu.create("p", Priority::high);
   cpu.start(p, send(p, c, 3, 0, sent));
   CHECK(k.run() == Kernel::Outcome::finished);
-  CHECK(sent == at_ps(g.ps_per_28_cycles));
+  CHECK(sent == at_ps(g.ps_per_27_cycles));
 }
 
 // Found while writing these tests: Processor::interrupt_current keeps cycles_in(burst_end - now)

@@ -23,11 +23,11 @@ class Clock {
     const std::uint64_t ps = (n * 400'000u + k_ / 2) / k_;
     return sim::Duration::ps(static_cast<std::int64_t>(ps));
   }
-  // Whole cycles that fit in d, rounded up (the remainder of a preempted burst).
-  std::uint64_t cycles_in(sim::Duration d) const {
-    const auto ps = static_cast<std::uint64_t>(d.ps());
-    return (ps * k_ + 399'999u) / 400'000u;
-  }
+  // The fewest cycles that last at least d under the rounding rule above: the inverse of
+  // cycles(), so cycles_in(cycles(n)) == n at every grade. The remainder of a preempted or
+  // timesliced burst is cycles_in(burst_end - now): a partial cycle counts as one still to run,
+  // and a burst cut at the instant it starts keeps exactly its cycles.
+  std::uint64_t cycles_in(sim::Duration d) const;
   std::string grade() const;  // "20", "17.5", ...
   unsigned half_multiple() const { return k_; }
 

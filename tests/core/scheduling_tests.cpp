@@ -398,15 +398,15 @@ TEST_CASE("the same code takes fewer picoseconds on a faster speed grade", "[sch
   CHECK(sent == at_ps(g.ps_per_27_cycles));
 }
 
-// Found while writing these tests: Processor::interrupt_current keeps cycles_in(burst_end - now)
-// cycles of a preempted burst, rounded up. When the burst is preempted at the instant it starts,
-// that is cycles_in(cycles(n)), which at 17.5 MHz is n + 1 whenever cycles(n) was rounded up
-// (cycles(1) = 57 143 ps > 57 142.857 ps): the low process is charged a cycle it never ran.
-// (on_burst_end's timeslice remainder has the same rounding.) See also time_tests.cpp.
+// Processor::interrupt_current keeps cycles_in(burst_end - now) cycles of a preempted burst. When
+// the burst is preempted at the instant it starts, that is cycles_in(cycles(n)), which must be n
+// even where cycles(n) was rounded up (17.5 MHz: cycles(1) = 57 143 ps > 57 142.857 ps), or the
+// low process is charged a cycle it never ran (on_burst_end's timeslice remainder uses the same
+// rule). See also time_tests.cpp.
 //
 // Here the environment hands l's token to h, so h becomes ready exactly when l starts a 1-cycle
 // burst: l should end one cycle (cycles(1)) after h ends.
-TEST_CASE("a low-priority burst preempted at the instant it starts keeps exactly its cycles", "[scheduling][preemption][clock][!mayfail]") {
+TEST_CASE("a low-priority burst preempted at the instant it starts keeps exactly its cycles", "[scheduling][preemption][clock]") {
   const char* mhz = GENERATE("20", "17.5");
   CAPTURE(mhz);
   Kernel k;

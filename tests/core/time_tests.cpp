@@ -132,11 +132,12 @@ TEST_CASE("cycles_in counts the whole cycles in a duration, rounding a partial c
   CHECK(c.cycles_in(Duration::us(1)) == 20);
 }
 
-// The remainder of a burst that has not run at all should be the burst itself. At 17.5 MHz,
-// cycles(1) = 57 143 ps is a little more than one cycle (57 142.857 ps), so rounding the
-// remainder up gives 2 cycles. processor.cpp uses cycles_in(burst_end - now) for the remainder
+// The remainder of a burst that has not run at all is the burst itself. At 17.5 MHz,
+// cycles(1) = 57 143 ps is a little more than one cycle (57 142.857 ps), so rounding
+// 57 143 x 7 / 400 000 up would give 2 cycles; cycles_in inverts cycles() instead (the fewest
+// cycles lasting at least d). processor.cpp uses cycles_in(burst_end - now) for the remainder
 // of a preempted or timesliced burst; see scheduling_tests.cpp for the effect on a schedule.
-TEST_CASE("the remainder of an unstarted burst is the whole burst at every speed grade", "[time][clock][!mayfail]") {
+TEST_CASE("the remainder of an unstarted burst is the whole burst at every speed grade", "[time][clock]") {
   const char* mhz = GENERATE("17.5", "20", "22.5", "25", "30", "35");
   CAPTURE(mhz);
   const auto c = Clock::from_speed_grade(mhz);
@@ -144,5 +145,10 @@ TEST_CASE("the remainder of an unstarted burst is the whole burst at every speed
   for (std::uint64_t n = 1; n <= 20; ++n) {
     CAPTURE(n);
     CHECK(c->cycles_in(c->cycles(n)) == n);
+    // One picosecond more than n cycles needs a cycle more; one more than n - 1 cycles needs n.
+    CHECK(c->cycles_in(c->cycles(n) + Duration::ps(1)) == n + 1);
+    CHECK(c->cycles_in(c->cycles(n - 1) + Duration::ps(1)) == n);
   }
+  // A long burst (10^9 cycles, 50 s at 20 MHz) is inverted exactly too.
+  CHECK(c->cycles_in(c->cycles(1'000'000'000)) == 1'000'000'000);
 }

@@ -24,7 +24,12 @@ void Environment::make_ready(Process& p) {
   kernel_.resume_at(kernel_.now(), p.resume_point());
 }
 
-void Environment::terminate(Process& p) { slots_[p.slot].reset(); }
+void Environment::terminate(Process& p) {
+  const std::uint32_t slot = p.slot;
+  slot_epochs_[slot] = p.wake_epoch + 1;  // voids every wake-up p left pending
+  slots_[slot].reset();
+  free_slots_.push_back(slot);
+}
 
 std::uint32_t Environment::timer(Priority) const {
   return static_cast<std::uint32_t>(kernel_.now().ps() / kTickPs);
@@ -53,9 +58,20 @@ void Environment::on_wake(void* self, std::uint64_t arg) {
 }
 
 Process& Environment::create(std::string name, Priority pri) {
-  slots_.push_back(std::make_unique<Process>(std::move(name), pri, *this));
-  slots_.back()->slot = static_cast<std::uint32_t>(slots_.size() - 1);
-  return *slots_.back();
+  auto p = std::make_unique<Process>(std::move(name), pri, *this);
+  std::uint32_t slot;
+  if (!free_slots_.empty()) {
+    slot = free_slots_.back();
+    free_slots_.pop_back();
+  } else {
+    slot = static_cast<std::uint32_t>(slots_.size());
+    slots_.emplace_back();
+    slot_epochs_.push_back(0);
+  }
+  p->slot = slot;
+  p->wake_epoch = slot_epochs_[slot];
+  slots_[slot] = std::move(p);
+  return *slots_[slot];
 }
 
 void Environment::start(Process& p, sim::Task body) {

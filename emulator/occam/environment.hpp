@@ -2,6 +2,7 @@
 // The world outside the transputers: sensors, actuators, the robot being controlled, the host.
 // Its processes take no time (an ideal device answers at once), so only the transputers'
 // own work and links are costed; they use the same channels as everything else.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,6 +36,8 @@ class Environment final : public Scheduler {
   sim::Kernel& kernel_;
   std::string name_;
   std::vector<std::unique_ptr<Process>> slots_;
+  std::vector<std::uint32_t> free_slots_;  // slots of ended processes, reused
+  std::vector<std::uint32_t> slot_epochs_;  // as in t800::Processor: per slot, only increasing
 };
 
 }  // namespace t800emu::occam

@@ -133,7 +133,9 @@ class Process {
 
   std::uint64_t busy_cycles = 0;  // cycles spent on the CPU, for utilisation reports
   std::uint32_t slot = 0;         // the scheduler's index for this process
-  std::uint32_t wake_epoch = 0;   // bumped to void pending timer wake-ups
+  // Bumped to void pending timer wake-ups. The scheduler starts it where the slot's previous
+  // process left off, so (slot, epoch) names one wake-up of one process, never a later one's.
+  std::uint32_t wake_epoch = 0;
 
  private:
   std::string name_;

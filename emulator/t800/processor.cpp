@@ -26,8 +26,10 @@ Process& Processor::create(std::string name, Priority pri) {
   } else {
     slot = static_cast<std::uint32_t>(slots_.size());
     slots_.emplace_back();
+    slot_epochs_.push_back(0);
   }
   p->slot = slot;
+  p->wake_epoch = slot_epochs_[slot];
   slots_[slot] = std::move(p);
   return *slots_[slot];
 }
@@ -215,6 +217,7 @@ void Processor::make_ready(Process& p) {
 void Processor::terminate(Process& p) {
   const std::uint32_t slot = p.slot;
   current_ = nullptr;
+  slot_epochs_[slot] = p.wake_epoch + 1;  // voids every wake-up p left pending
   slots_[slot].reset();
   free_slots_.push_back(slot);
   dispatch_next();

@@ -426,16 +426,16 @@ TEST_CASE("a low-priority burst preempted at the instant it starts keeps exactly
   CHECK(done - got == clock.cycles(1));
 }
 
-// Found while writing these tests: Process::wake_epoch, which voids stale timer wake-ups, starts at
-// 0 for every new Process, but Processor reuses slots (free_slots_) and on_wake identifies the
-// process by (slot, epoch). A process that ends with a cancelled wake-up pending (an ALT won by a
-// channel before its timeout) leaves an event (slot s, epoch 1) behind; the next process created
-// in slot s reaches epoch 1 at its first timer wait and is woken by that stale event, early.
+// Processor reuses slots (free_slots_) and on_wake identifies the process by (slot, epoch). A
+// process that ends with a cancelled wake-up pending (an ALT won by a channel before its timeout)
+// leaves an event (slot s, epoch e) behind. Were epochs to restart at 0 for each new Process, the
+// next process created in slot s would reach epoch e at its first timer wait and be woken by that
+// stale event, early; epochs therefore increase per slot.
 //
 // Here: an ALT with a timeout AFTER t + 1000 (t = 0) is won by a channel at 11 us; after that PAR,
-// a second PAR's branches reuse the slots and wait for AFTER 5000. The one in the ALT's old slot is
-// woken at 1001 us. Both should read timer 0 AFTER 5000.
-TEST_CASE("a timer wake-up cancelled by an ended process does not wake a later process in its slot", "[scheduling][timer][!mayfail]") {
+// a second PAR's branches reuse the slots and wait for AFTER 5000. With epochs per process the one
+// in the ALT's old slot would be woken at 1001 us. Both must read timer 0 AFTER 5000.
+TEST_CASE("a timer wake-up cancelled by an ended process does not wake a later process in its slot", "[scheduling][timer]") {
   Kernel k;
   Processor cpu(k, "cpu", Clock::mhz20());
   Channel<int> c{"c"};
@@ -445,6 +445,21 @@ TEST_CASE("a timer wake-up cancelled by an ended process does not wake a later p
   CHECK(k.run() == Kernel::Outcome::finished);
   CHECK(t800emu::occam::after(clock[0], 5000));
   CHECK(t800emu::occam::after(clock[1], 5000));
+}
+
+TEST_CASE("the environment reuses the slots of ended processes without their stale wake-ups", "[scheduling][timer][environment]") {
+  // The same scenario in the environment (1 us ticks, no cost): the second PAR's branches take
+  // the first PAR's slots, and the ALT's cancelled timeout at 1001 us must not wake either.
+  Kernel k;
+  Environment env(k);
+  Channel<int> c{"c"};
+  std::uint32_t clock[2] = {0, 0};
+  Process& m = env.create("main", Priority::high);
+  env.start(m, reuse_scenario(m, c, clock));
+  CHECK(k.run() == Kernel::Outcome::finished);
+  CHECK(t800emu::occam::after(clock[0], 5000));
+  CHECK(t800emu::occam::after(clock[1], 5000));
+  CHECK(env.processes().empty());  // every process ended and gave its slot back
 }
 
 // Processor::dispatch computes a new timeslice deadline every time a low-priority process is

@@ -117,11 +117,14 @@ void Processor::interrupt_current() {
   ++preemptions_;
 }
 
-void Processor::dispatch(Process& p, std::uint64_t latency_cycles) {
+void Processor::dispatch(Process& p, std::uint64_t latency_cycles, bool resumes_interrupted) {
   current_ = &p;
   p.set_wait_state({occam::WaitState::Kind::running, {}});
-  if (p.priority() == Priority::low) {
-    // The deadline is the second timeslice tick after the process took the CPU.
+  if (p.priority() == Priority::low && !resumes_interrupted) {
+    // The deadline is the second timeslice tick after the process took the CPU from the low
+    // queue. An interrupted process that gets the CPU back keeps its deadline: the T800 counts
+    // timeslice ticks while high-priority work runs (t800-timing.md §5, "one to two periods"),
+    // so preemptions do not extend a low process's allowance.
     const std::int64_t period = facts::timeslice_ns * 1000;
     const std::int64_t now = kernel_.now().ps();
     timeslice_deadline_ = sim::Time::at(sim::Duration::ps(
@@ -137,7 +140,7 @@ void Processor::dispatch_next() {
     ready_[0].pop_front();
     dispatch(*p, interrupted_ != nullptr ? facts::preempt_latency_cycles : 0);
   } else if (interrupted_ != nullptr) {
-    dispatch(*std::exchange(interrupted_, nullptr), 0);
+    dispatch(*std::exchange(interrupted_, nullptr), 0, true);
   } else if (!ready_[1].empty()) {
     Process* p = ready_[1].front();
     ready_[1].pop_front();

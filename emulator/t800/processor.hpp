@@ -61,7 +61,7 @@ class Processor final : public occam::Scheduler {
   static void on_burst_end(void* self, std::uint64_t);
   static void on_wake(void* self, std::uint64_t arg);
 
-  void dispatch(Process& p, std::uint64_t latency_cycles);
+  void dispatch(Process& p, std::uint64_t latency_cycles, bool resumes_interrupted = false);
   void dispatch_next();
   void start_burst(Process& p);
   void schedule_burst_end();

@@ -462,18 +462,19 @@ TEST_CASE("the environment reuses the slots of ended processes without their sta
   CHECK(env.processes().empty());  // every process ended and gave its slot back
 }
 
-// Processor::dispatch computes a new timeslice deadline every time a low-priority process is
-// dispatched, including when the process a high-priority one interrupted gets the CPU back
-// (dispatch_next: "dispatch(*std::exchange(interrupted_, nullptr), 0)"). docs/architecture.md
-// (Timeslicing) states this choice and that no source covers the case. Its consequence: a
-// high-priority process that wakes more often than every 1.024 ms pushes the deadline back for
-// ever, and the other low-priority processes do not run until the running one ends. Here l2
-// waits about 5 ms, against t800-timing.md §5's worst wait of 2n - 2 = 2 timeslice periods for
-// n = 2 low-priority processes (H), plus the high-priority time (1% here).
+// A low-priority process's timeslice deadline is the second 1.024 ms tick after it took the CPU
+// from the low queue (architecture.md, Timeslicing). When a high-priority process interrupts it,
+// it keeps that deadline on getting the CPU back; were the deadline recomputed then, a
+// high-priority process waking more often than every 1.024 ms would push it back for ever and
+// the other low-priority processes would not run until the running one ended (l2 would wait
+// about 5 ms, against t800-timing.md §5's worst wait of 2n - 2 = 2 timeslice periods for n = 2
+// low-priority processes, H).
 //
-// h: every 500 us, 100 cycles. l1, l2: 100 chunks of 1000 cycles (5 ms) each. l2 should have
-// finished a chunk within 3 periods (3072 us).
-TEST_CASE("a periodic high-priority process does not stop the timeslicing of low-priority ones", "[scheduling][timeslice][!mayfail]") {
+// h: every 500 us, 100 cycles. l1, l2: 100 chunks of 1000 cycles (50 us) each. h reads the
+// clock (4 cycles) and waits (tin 33 cycles), so l1 takes the CPU at 37 cycles = 1.85 us; the
+// ticks are at 1024 and 2048 us, so l1 is cut at 2048 us (h ran at 501, 1001, 1501, 2001 us and
+// is idle until 2501 us); l2 then runs its first chunk, 50 us, to 2098 us.
+TEST_CASE("a periodic high-priority process does not stop the timeslicing of low-priority ones", "[scheduling][timeslice]") {
   Kernel k;
   Processor cpu(k, "cpu", Clock::mhz20());
   std::vector<ChunkEnd> ends;
@@ -488,6 +489,6 @@ TEST_CASE("a periodic high-priority process does not stop the timeslicing of low
   CAPTURE(describe(runs));
   REQUIRE(runs.size() >= 2);
   CHECK(runs[1].process == "l2");
-  CHECK(runs[1].first < at_us(3 * 1024));
+  CHECK(runs[1].first == at_us(2 * 1024) + cycles20(1000));
   CHECK(cpu.timeslices() > 0);
 }

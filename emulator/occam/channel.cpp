@@ -6,9 +6,11 @@ namespace t800emu::occam {
 
 void ChannelBase::set_external_ready(bool r) {
   external_ready_ = r;
-  if (r && alter_ != nullptr && alter_->wait_state().kind == WaitState::Kind::alt) {
-    alter_->where().make_ready(*alter_);
-  }
+  if (r) notify_alter();
+}
+
+void ChannelBase::notify_alter() {
+  if (alter_ != nullptr && alter_->alt_guard_ready()) alter_->where().make_ready(*alter_);
 }
 
 sim::Task ChannelBase::output_bytes(Process& p, const void* src) {
@@ -29,9 +31,7 @@ sim::Task ChannelBase::output_bytes(Process& p, const void* src) {
   }
   writer_ = &p;
   writer_src_ = src;
-  if (alter_ != nullptr && alter_->wait_state().kind == WaitState::Kind::alt) {
-    alter_->where().make_ready(*alter_);
-  }
+  notify_alter();
   co_await p.block(WaitState::Kind::channel_output, name_);
 }
 

@@ -38,7 +38,8 @@ class ChannelBase {
 
   // For ALT: is there a writer waiting (so an input would not block)?
   bool output_waiting() const { return writer_ != nullptr || external_ready_; }
-  // An ALTing reader enabled on this channel is woken when a writer arrives.
+  // An ALTing reader enabled on this channel (its enbc found no writer) is marked ready when a
+  // writer arrives, and woken if it already waits in altwt.
   void enable_alt(Process& alter) { alter_ = &alter; }
   void disable_alt() { alter_ = nullptr; }
   // A hard channel's receiving link marks data arrived (first byte) for ALT purposes.
@@ -52,6 +53,8 @@ class ChannelBase {
   virtual void copy(void* dst, const void* src) const = 0;
 
  private:
+  void notify_alter();
+
   std::string name_;
   std::uint32_t bytes_;
   Transport* transport_ = nullptr;

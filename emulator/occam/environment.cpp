@@ -54,7 +54,7 @@ void Environment::on_wake(void* self, std::uint64_t arg) {
   Process& p = *env.slots_[slot];
   const auto kind = p.wait_state().kind;
   if (p.wake_epoch != static_cast<std::uint32_t>(arg)) return;
-  if (kind == WaitState::Kind::timer || kind == WaitState::Kind::alt) env.make_ready(p);
+  if (kind == WaitState::Kind::timer || (kind == WaitState::Kind::alt && p.alt_guard_ready())) env.make_ready(p);
 }
 
 Process& Environment::create(std::string name, Priority pri) {

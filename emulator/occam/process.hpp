@@ -25,13 +25,16 @@ const char* to_string(WaitState::Kind k);
 enum class Operation {
   output,          // out of a message (bytes given)
   input,           // in of a message (bytes given)
-  alt_start,       // alt / talt
+  alt_start,       // alt
+  timer_alt_start,  // talt: an ALT with a timer guard
   enable_channel_ready,
   enable_channel_not_ready,
   enable_timer,
   enable_skip,
-  alt_wait_ready,  // altwt/taltwt when a guard is already ready
-  alt_wait_block,  // altwt/taltwt that deschedules
+  alt_wait_ready,  // altwt when a guard is already ready
+  alt_wait_block,  // altwt that deschedules
+  timer_alt_wait_ready,  // taltwt when a guard is ready or the earliest time is past
+  timer_alt_wait_block,  // taltwt that deschedules until a guard is ready or the time comes
   disable_channel,
   disable_timer,
   disable_skip,
@@ -131,6 +134,23 @@ class Process {
   bool finished() const { return finished_; }
   void set_finished() { finished_ = true; }
 
+  // The state of the ALT this process is in, as the T800 keeps it in the workspace (Wptr-3:
+  // Enabling_p, Waiting_p, Ready_p; t800-timing.md §8). enbc registers the process on a channel
+  // while it is enabling, so a writer (or a link byte) arriving then only marks it ready.
+  enum class AltState : std::uint8_t { none, enabling, waiting, ready };
+  AltState alt_state() const { return alt_state_; }
+  void set_alt_state(AltState s) { alt_state_ = s; }
+  // A guard of this process's ALT has become ready. Returns true if the process is descheduled
+  // in altwt/taltwt, so the caller must make it ready (once: the state is then Ready).
+  bool alt_guard_ready() {
+    if (alt_state_ == AltState::waiting) {
+      alt_state_ = AltState::ready;
+      return true;
+    }
+    if (alt_state_ == AltState::enabling) alt_state_ = AltState::ready;
+    return false;
+  }
+
   std::uint64_t busy_cycles = 0;  // cycles spent on the CPU, for utilisation reports
   std::uint32_t slot = 0;         // the scheduler's index for this process
   // Bumped to void pending timer wake-ups. The scheduler starts it where the slot's previous
@@ -146,6 +166,7 @@ class Process {
   std::coroutine_handle<> resume_;
   bool yield_requested_ = false;
   bool finished_ = false;
+  AltState alt_state_ = AltState::none;
 };
 
 // The body a processor spawns for a process: wait to be dispatched, run, spend what is left,

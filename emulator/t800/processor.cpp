@@ -256,8 +256,9 @@ void Processor::on_wake(void* self, std::uint64_t arg) {
   Process& p = *cpu.slots_[slot];
   const auto kind = p.wait_state().kind;
   if (p.wake_epoch != epoch) return;
-  if (kind != occam::WaitState::Kind::timer && kind != occam::WaitState::Kind::alt) return;
-  cpu.make_ready(p);
+  if (kind == occam::WaitState::Kind::timer || (kind == occam::WaitState::Kind::alt && p.alt_guard_ready())) {
+    cpu.make_ready(p);
+  }
 }
 
 // Instruction sequences for the occam primitives (docs/cost-model.md, "channels, ALT, PAR").
@@ -270,12 +271,15 @@ std::uint32_t Processor::cycles(occam::Operation op, std::uint32_t bytes) const 
       return setup + cyc(Instr::out_base) + 2 * words(bytes);
     case Operation::input: return setup + cyc(Instr::in_base) + 2 * words(bytes);
     case Operation::alt_start: return cyc(Instr::alt);
+    case Operation::timer_alt_start: return cyc(Instr::talt);
     case Operation::enable_channel_ready: return cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::enbc_ready);
     case Operation::enable_channel_not_ready: return cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::enbc_not_ready);
     case Operation::enable_timer: return cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::enbt);
     case Operation::enable_skip: return cyc(Instr::ldc) + cyc(Instr::enbs);
     case Operation::alt_wait_ready: return cyc(Instr::altwt_ready);
     case Operation::alt_wait_block: return cyc(Instr::altwt_wait);
+    case Operation::timer_alt_wait_ready: return cyc(Instr::taltwt_ready);
+    case Operation::timer_alt_wait_block: return cyc(Instr::taltwt_wait);
     case Operation::disable_channel: return 2 * cyc(Instr::ldc) + cyc(Instr::ldl) + cyc(Instr::disc);
     case Operation::disable_timer: return 2 * cyc(Instr::ldc) + cyc(Instr::ldl) + cyc(Instr::dist);
     case Operation::disable_skip: return 2 * cyc(Instr::ldc) + cyc(Instr::diss);

@@ -180,8 +180,8 @@ TEST_CASE("a timer guard fires when no channel becomes ready", "[alt][timer]") {
   t.cpu.start(x, alt_input_or_timeout(x, t.a, 10, t.r));
   CHECK(t.kernel.run() == Kernel::Outcome::finished);
   CHECK(t.r.chosen == 1);
-  // tim ? t: ldtimer + stl = 4 cycles, t = 0 at 0.2 us. alt 3 + enbc 9 + enbt 12 + altwt 18 = 42
-  // cycles: waiting from 2.3 us. Timer 0 is AFTER 10 when it reads 11: woken at 11 us.
+  // tim ? t: ldtimer + stl = 4 cycles, t = 0 at 0.2 us. talt 5 + enbc 9 + enbt 12 + taltwt 49 = 75
+  // cycles: waiting from 3.95 us. Timer 0 is AFTER 10 when it reads 11: woken at 11 us.
   // disc 13 + dist 28 + altend 5 = 46 cycles: selected at 11 us + 2.3 us = 13.3 us.
   CHECK(t.r.started == at_cycles20(costs::timer_read()));
   CHECK(t.r.selected == at_us(11) + cycles20(costs::disc() + costs::dist() + costs::altend()));
@@ -312,15 +312,18 @@ TEST_CASE("a channel that wins an ALT cancels the timer guard's wake-up", "[alt]
   CHECK(woke == at_us(201));
 }
 
-// Found while writing these tests: Alt::select checks the channels at the start of its enabling
-// sequence, spends the enable + altwt cycles, and only then registers itself on the channels
-// (alt.cpp, "g.channel->enable_alt(p)" after "co_await p.spend()"). A writer that arrives during
-// those cycles finds no ALT to wake and waits; the ALT then deschedules with the writer already
-// there. On a T800 enbc has marked the channel by then, so the writer's out makes the ALT ready.
+// On a T800 each enbc, as it executes, leaves the ALTing process's descriptor in a channel with
+// no writer (t800-timing.md §8), so a writer that arrives while the ALT is still enabling its
+// other guards finds it there, marks the ALT ready, and the altwt that follows does not
+// deschedule. (A model that checked every channel first and registered the ALT only after the
+// enable and altwt cycles would miss this writer and end idle with x waiting in its ALT.)
 //
-// Here: alt 3 cycles (0.15 us), then enbc a 9 + enbc b 9 + altwt 18 = 36 cycles up to 1.95 us. The
-// writer on a (environment) outputs at 1 us; the model then ends idle with x waiting in its ALT.
-TEST_CASE("a writer arriving while an ALT is enabling its guards is not missed", "[alt][!mayfail]") {
+// Here x (high priority, 20 MHz): alt 3 cycles (0 to 0.15 us); enbc a, not ready, 9 cycles
+// (to 0.6 us); enbc b, not ready, 9 cycles (to 1.05 us). The writer on a (environment) outputs at
+// 1 us, during enbc b: altwt finds the ALT ready, 6 cycles; disc a 13 (a is ready: chosen),
+// disc b 13, altend 5. Selected at 3 + 9 + 9 + 6 + 13 + 13 + 5 = 58 cycles = 2.9 us, then the
+// branch's in of a word, 25 cycles: received at 83 cycles = 4.15 us.
+TEST_CASE("a writer arriving while an ALT is enabling its guards is not missed", "[alt]") {
   Bench t;
   Process& x = t.cpu.create("x", Priority::high);
   t.cpu.start(x, alt_two_inputs(x, t.a, t.b, 0, t.r));
@@ -329,17 +332,40 @@ TEST_CASE("a writer arriving while an ALT is enabling its guards is not missed",
   CHECK(t.kernel.run() == Kernel::Outcome::finished);
   CHECK(t.r.chosen == 0);
   CHECK(t.r.value == 5);
+  const std::uint64_t alt = costs::alt() + 2 * costs::enbc_not_ready() + costs::altwt_ready() + 2 * costs::disc() +
+                            costs::altend();
+  CHECK(alt == 58);
+  CHECK(t.r.selected == at_cycles20(alt));
+  CHECK(t.r.received == at_cycles20(alt + costs::in_word()));
+  CHECK(t.r.received == at_ns(4'150));
   CHECK(t.a_sent == t.r.received);
 }
 
+// A writer arriving during altwt's own cycles finds the ALT registered too. altwt has decided to
+// deschedule (18 cycles) and the writer reschedules x at once, so x goes on to disable when the
+// altwt ends. Here ALT a ? x / FALSE & SKIP: alt 3 + enbc a (not ready) 9 = 12 cycles (0.6 us),
+// altwt (waits) 18 cycles to 30 cycles = 1.5 us, across the writer's output at 1 us; disc a 13
+// + altend 5: selected at 48 cycles = 2.4 us.
+TEST_CASE("a writer arriving while altwt deschedules the ALT is not missed", "[alt]") {
+  Bench t;
+  Process& x = t.cpu.create("x", Priority::high);
+  t.cpu.start(x, alt_input_or_skip(x, t.a, true, false, 0, t.r));
+  Process& wa = t.env.create("wa", Priority::high);
+  t.env.start(wa, send_after(wa, t.a, 6, 0, t.a_sent));  // AFTER 0: at 1 us
+  CHECK(t.kernel.run() == Kernel::Outcome::finished);
+  CHECK(t.r.chosen == 0);
+  CHECK(t.r.value == 6);
+  const std::uint64_t alt = costs::alt() + costs::enbc_not_ready() + costs::altwt_wait() + costs::disc() + costs::altend();
+  CHECK(alt == 48);
+  CHECK(t.r.selected == at_cycles20(alt));
+}
+
 // An ALT with a timer guard compiles to talt ... taltwt (t800-timing.md §8: talt 4, taltwt 15/48,
-// + pfix), but Processor::cycles prices every ALT with alt and altwt (alt 3, altwt 6/18); the
-// talt/taltwt entries of the cost table are unused. docs/cost-model.md lists this as a known
-// limitation; this test passes once it is lifted.
+// each + pfix), an ALT without one to alt ... altwt (alt 2, altwt 5/17, + pfix).
 //
-// Expected for ALT tim ? AFTER t - 1 (ready at once): talt 5 + enbt 12 + taltwt (time past) 16
-// + dist 28 + altend 5 = 66 cycles = 3.3 us (the model charges 54).
-TEST_CASE("an ALT with a timer guard is priced with talt and taltwt", "[alt][timer][cost][!mayfail]") {
+// ALT tim ? AFTER t - 1 (ready at once): talt 5 + enbt 12 + taltwt (time past) 16 + dist 28
+// + altend 5 = 66 cycles = 3.3 us.
+TEST_CASE("an ALT with a timer guard is priced with talt and taltwt", "[alt][timer][cost]") {
   Bench t;
   Process& x = t.cpu.create("x", Priority::high);
   t.cpu.start(x, alt_past_timer(x, 100, t.r));
@@ -349,4 +375,27 @@ TEST_CASE("an ALT with a timer guard is priced with talt and taltwt", "[alt][tim
                                   costs::altend();
   CHECK(timer_alt == 66);
   CHECK(t.r.selected - t.r.started == cycles20(timer_alt));
+}
+
+// An ALT that waits for its timer guard: talt 5 + enbc a (not ready) 9 + enbt 12 + taltwt (waits)
+// 49 = 75 cycles, descheduled from 0.2 + 3.75 = 3.95 us (after tim ? t, 4 cycles, t = 0). Timer 0
+// is AFTER 10 at 11 us: disc 13 + dist 28 + altend 5 = 46 cycles, selected at 13.3 us. The wait
+// itself is priced by taltwt: the ALT leaves the CPU free from 3.95 us, which a low-priority
+// process shows: it starts its 10 cycles then and is done at 4.45 us.
+TEST_CASE("an ALT waiting for its timer guard is priced with talt and taltwt (waits)", "[alt][timer][cost]") {
+  Bench t;
+  Time low_done;
+  Process& x = t.cpu.create("x", Priority::high);
+  t.cpu.start(x, alt_input_or_timeout(x, t.a, 10, t.r));
+  Process& l = t.cpu.create("l", Priority::low);
+  t.cpu.start(l, compute_then_mark(l, 10, low_done));
+  CHECK(t.kernel.run() == Kernel::Outcome::finished);
+  CHECK(t.r.chosen == 1);
+  const std::uint64_t blocked = costs::timer_read() + cyc(Instr::talt) + costs::enbc_not_ready() + costs::enbt() +
+                                cyc(Instr::taltwt_wait);
+  CHECK(blocked == 79);
+  CHECK(low_done == at_cycles20(blocked + 10));
+  CHECK(low_done == at_ns(4'450));
+  CHECK(t.r.selected == at_us(11) + cycles20(costs::disc() + costs::dist() + costs::altend()));
+  CHECK(t.r.selected == at_ns(13'300));
 }

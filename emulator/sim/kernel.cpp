@@ -13,6 +13,8 @@ void resume_handle(void* target, std::uint64_t) {
 std::coroutine_handle<> Task::FinalAwaiter::await_suspend(Handle h) noexcept {
   auto& p = h.promise();
   if (p.continuation) return p.continuation;
+  // A top-level task: the kernel destroys the frame now (it is suspended at its final point, so
+  // this is allowed); nothing here may touch the frame afterwards.
   if (p.owner != nullptr) p.owner->task_finished(p.slot);
   return std::noop_coroutine();
 }
@@ -38,19 +40,38 @@ void Kernel::call_at(Time t, Callback fn, void* target, std::uint64_t arg, Guard
 
 void Kernel::spawn(Task task, std::string name) {
   auto h = task.release();
+  std::size_t slot;
+  if (!free_slots_.empty()) {
+    slot = free_slots_.back();
+    free_slots_.pop_back();
+    spawned_[slot] = Spawned{h, std::move(name)};
+  } else {
+    slot = spawned_.size();
+    spawned_.push_back(Spawned{h, std::move(name)});
+  }
   h.promise().owner = this;
-  h.promise().slot = spawned_.size();
-  spawned_.push_back(Spawned{h, std::move(name)});
+  h.promise().slot = slot;
+  ++live_;
   resume_at(now_, h);
 }
 
+// A top-level task has ended: keep its exception for run(), free its frame and its slot. No
+// event can still resume it or one of its sub-tasks: a scheduler resumes a process only from
+// the point where it waits, and the lazy-cancel guards (burst epochs, wake epochs by slot)
+// void the events it left behind without touching its frame.
 void Kernel::task_finished(std::size_t slot) {
-  ++finished_;
-  auto& p = spawned_[slot].handle.promise();
+  Spawned& s = spawned_[slot];
+  auto& p = s.handle.promise();
   if (p.error && !failure_) {
     failure_ = p.error;
-    failed_name_ = spawned_[slot].name;
+    failed_name_ = s.name;
   }
+  s.handle.destroy();
+  s.handle = {};
+  s.name.clear();
+  s.name.shrink_to_fit();
+  free_slots_.push_back(slot);
+  --live_;
 }
 
 Kernel::Outcome Kernel::run(Time limit) {

@@ -55,6 +55,8 @@ class Kernel {
   void call_at(Time t, Callback fn, void* target, std::uint64_t arg = 0, Guard g = {});
 
   // Takes ownership of a top-level task; it first runs at the current time, in spawn order.
+  // The frame is destroyed as soon as the task ends (its exception, if any, kept for run()), so
+  // a program that starts processes for ever (a PAR in a loop) runs in bounded memory.
   void spawn(Task task, std::string name);
 
   // Runs events up to and including `limit`; throws ProcessError if a task throws.
@@ -70,7 +72,11 @@ class Kernel {
     return true;
   }
 
-  std::size_t unfinished() const { return spawned_.size() - finished_; }
+  std::size_t unfinished() const { return live_; }
+  // Frames of top-level tasks alive now (spawned, not yet ended), and the bookkeeping slots held
+  // for them (reused as tasks end): both stay bounded when processes end as fast as they start.
+  std::size_t live_frames() const { return live_; }
+  std::size_t frame_slots() const { return spawned_.size(); }
   std::uint64_t events_processed() const { return events_processed_; }
 
   // co_await kernel.delay(d): resume after d of simulated time.
@@ -111,8 +117,9 @@ class Kernel {
   std::uint64_t next_seq_ = 0;
   std::uint64_t events_processed_ = 0;
   std::vector<Event> queue_;  // a binary heap ordered by Later
-  std::vector<Spawned> spawned_;
-  std::size_t finished_ = 0;
+  std::vector<Spawned> spawned_;          // a null handle marks a free slot
+  std::vector<std::size_t> free_slots_;   // slots of ended tasks, reused by spawn
+  std::size_t live_ = 0;
   std::exception_ptr failure_;
   std::string failed_name_;
   bool stop_requested_ = false;

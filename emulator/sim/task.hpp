@@ -3,8 +3,12 @@
 //
 // Coroutine rules (style habit 5):
 //  - A Task starts suspended. Top-level tasks are handed to Kernel::spawn, which owns the frame
-//    from then on; a Task that is co_awaited is owned by the awaiting expression and runs at once
-//    (symmetric transfer), resuming the awaiter when it finishes.
+//    from then on and destroys it as soon as the task ends; a Task that is co_awaited is owned by
+//    the awaiting expression and runs at once (symmetric transfer), resuming the awaiter when it
+//    finishes.
+//  - So nothing may resume a frame after its task has ended: an event that resumes a coroutine
+//    is scheduled only while that coroutine waits for it, and events that may outlive the wait
+//    call a scheduler that checks a guard (burst epoch, wake epoch by slot), never a handle.
 //  - An exception escaping a task is stored in its promise. An awaited task rethrows it in the
 //    awaiter; a top-level task's exception leaves Kernel::run() as a ProcessError naming it.
 //  - Coroutines take their parameters by value (or by reference to objects that outlive the

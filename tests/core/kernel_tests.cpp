@@ -58,6 +58,43 @@ Task sleeper(Kernel& k, Duration d, std::vector<std::string>& log, std::string n
 
 Task never_resumed() { co_await std::suspend_always{}; }
 
+// Notes when it is destroyed. Passed by value to a coroutine, the copy in the frame lives until
+// the frame is destroyed (a local would die at the end of the body, frame or no frame).
+struct FrameMarker {
+  bool* destroyed;
+  explicit FrameMarker(bool& d) : destroyed(&d) {}
+  FrameMarker(FrameMarker&& o) noexcept : destroyed(std::exchange(o.destroyed, nullptr)) {}
+  FrameMarker(const FrameMarker&) = delete;
+  FrameMarker& operator=(const FrameMarker&) = delete;
+  FrameMarker& operator=(FrameMarker&&) = delete;
+  ~FrameMarker() {
+    if (destroyed != nullptr) *destroyed = true;
+  }
+};
+
+Task short_lived(Kernel& k, FrameMarker marker) {
+  co_await k.delay(Duration::us(1));
+  (void)marker;
+}
+
+// After `d`, notes whether the marked frame has been destroyed by then.
+Task look_later(Kernel& k, Duration d, const bool& destroyed, bool& seen) {
+  co_await k.delay(d);
+  seen = destroyed;
+}
+
+Task marked_body(Process& p, FrameMarker marker) {
+  p.charge(10);
+  co_await p.spend();
+  (void)marker;
+}
+
+Task look_after_cycles(Process& p, std::uint64_t cycles, const bool& destroyed, bool& seen) {
+  p.charge(cycles);
+  co_await p.spend();
+  seen = destroyed;
+}
+
 Task throws_after(Kernel& k, Duration d) {
   co_await k.delay(d);
   throw std::runtime_error("sensor out of range");
@@ -245,6 +282,32 @@ TEST_CASE("a task that can never go on leaves run() idle with the task unfinishe
   CHECK(k.run() == Kernel::Outcome::idle);
   CHECK(k.unfinished() == 1);
   CHECK(k.now() == at_us(2));
+}
+
+TEST_CASE("a spawned task's frame is destroyed when the task ends, not when the kernel does", "[kernel][memory]") {
+  Kernel k;
+  bool destroyed = false, seen = false;
+  k.spawn(short_lived(k, FrameMarker{destroyed}), "short");
+  k.spawn(look_later(k, Duration::us(2), destroyed, seen), "watcher");
+  CHECK(k.live_frames() == 2);
+  CHECK_FALSE(destroyed);
+  CHECK(k.run() == Kernel::Outcome::finished);
+  CHECK(seen);  // at 2 us the short task (ended at 1 us) was already gone
+  CHECK(k.live_frames() == 0);
+}
+
+TEST_CASE("a process's frame, with its body's, is destroyed when the process ends", "[kernel][memory]") {
+  // short: high priority, 10 cycles, ends at 0.5 us; the watcher (low) looks after 100 cycles.
+  Kernel k;
+  Processor cpu(k, "cpu", Clock::mhz20());
+  bool destroyed = false, seen = false;
+  Process& s = cpu.create("short", Priority::high);
+  cpu.start(s, marked_body(s, FrameMarker{destroyed}));
+  Process& w = cpu.create("watcher", Priority::low);
+  cpu.start(w, look_after_cycles(w, 100, destroyed, seen));
+  CHECK(k.run() == Kernel::Outcome::finished);
+  CHECK(seen);
+  CHECK(k.now() == at_cycles20(10 + 100));
 }
 
 TEST_CASE("an exception in a spawned task leaves run() as a ProcessError naming the task", "[kernel][error]") {

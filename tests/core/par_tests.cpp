@@ -2,6 +2,8 @@
 // after the last branch's endp (ldlp endp). Processes run on a 20 MHz processor (50 ns a cycle).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -156,4 +158,56 @@ TEST_CASE("an exception in a PAR branch is reported with the branch's name", "[p
     CHECK(e.process() == "cpu:main.par[1]");
     CHECK(std::string(e.what()) == "process 'cpu:main.par[1]': no solution");
   }
+}
+
+// --- memory over long runs -----------------------------------------------------------------
+
+namespace {
+
+struct FrameWatch {
+  std::size_t most_live = 0;   // the most top-level frames alive at once, seen by a branch
+  std::size_t most_slots = 0;  // the most kernel slots held for them
+  void look(Kernel& k) {
+    most_live = std::max(most_live, k.live_frames());
+    most_slots = std::max(most_slots, k.frame_slots());
+  }
+};
+
+Task look_and_compute(Process& q, FrameWatch& watch) {
+  watch.look(q.where().kernel());
+  q.charge(10);
+  co_await q.spend();
+}
+
+// PAR (branch; branch) n times in sequence: 2n short processes, each ending before the next PAR.
+Task par_in_a_loop(Process& p, int n, FrameWatch& watch) {
+  for (int i = 0; i < n; ++i) {
+    Par par("step");
+    par.add([&watch](Process& q) { return look_and_compute(q, watch); });
+    par.add([&watch](Process& q) { return look_and_compute(q, watch); });
+    co_await par.run(p);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a PAR inside a loop frees each finished branch's frame: 100 000 processes in bounded memory", "[par][memory]") {
+  Kernel k;
+  Processor cpu(k, "cpu", Clock::mhz20());
+  FrameWatch watch;
+  Process& m = cpu.create("main", Priority::high);
+  cpu.start(m, par_in_a_loop(m, 50'000, watch));
+  CHECK(k.run() == Kernel::Outcome::finished);
+  // The most frames alive at once: main and the two branches of one PAR, seen by the first
+  // branch, which runs after the parent has started both. The second branch sees 2 (the first
+  // has ended and was freed). Frames kept until the kernel's end would make this 100 001.
+  CHECK(watch.most_live == 3);
+  // The kernel's slots are reused: three, for main and one PAR's two branches.
+  CHECK(watch.most_slots == 3);
+  CHECK(k.frame_slots() == 3);
+  CHECK(k.live_frames() == 0);
+  CHECK(cpu.processes().empty());
+  // Time: per iteration 2 startp (14 each) + per branch 10 cycles + endp 14 = 28 + 2 x 24 = 76
+  // cycles, so 50 000 iterations take 3 800 000 cycles = 190 ms; then main's own end.
+  CHECK(k.now() == at_cycles20(50'000 * (2 * costs::startp() + 2 * (10 + costs::endp()))));
 }

@@ -10,6 +10,7 @@
 #include "tests/core/helpers.hpp"
 
 using namespace core_tests;
+using t800emu::net::ConnectSpec;
 using t800emu::net::Network;
 using t800emu::net::NodeSpec;
 using t800emu::net::Topology;
@@ -31,6 +32,23 @@ Topology nodes(std::initializer_list<const char*> names) {
     t.nodes.push_back(node);
   }
   return t;
+}
+
+// Nodes a and b (20 MHz) joined by one link, a's link 0 to b's link 1, at 20 Mbit/s.
+Topology two_nodes_and_a_link() {
+  Topology t = nodes({"a", "b"});
+  ConnectSpec c;
+  c.from = {"a", 0};
+  c.to = {"b", 1};
+  c.mbit_per_s = 20;
+  t.connects.push_back(c);
+  return t;
+}
+
+void require_waiting_on_link(const Process& p, const std::string& direction) {
+  CAPTURE(p.name());
+  CHECK(p.wait_state().kind == WaitState::Kind::link);
+  CHECK(p.wait_state().object == direction);
 }
 
 void require_waiting_for_input(const Process& p, const std::string& channel) {
@@ -79,6 +97,9 @@ TEST_CASE("a cycle of three processes each inputting from the previous one deadl
   require_waiting_for_input(p1, "c31");
   require_waiting_for_input(p2, "c12");
   require_waiting_for_input(p3, "c23");
+  // Each is alone on its processor and blocks after its in (25 cycles = 1.25 us), whatever its
+  // priority; nothing happens after that.
+  CHECK(net.kernel().now() == at_cycles20(costs::in_word()));
   CHECK(net.blocked_processes() ==
         "  p1 on a (low priority): waiting for input from channel c31\n"
         "  p2 on b (low priority): waiting for input from channel c12\n"
@@ -124,4 +145,54 @@ TEST_CASE("blocked_processes lists the environment's blocked processes too and s
   CHECK(net.blocked_processes() ==
         "  sensor on environment (high priority): waiting for output to channel samples\n"
         "  actuator on environment (high priority): waiting for input from channel commands\n");
+}
+
+TEST_CASE("a process inputting over a link from a processor where nobody outputs blocks on the link", "[deadlock][link]") {
+  Network net(two_nodes_and_a_link());
+  Channel<int> orphan{"orphan"};
+  REQUIRE(net.join(orphan, "a", "b"));  // output end on a, input end on b: the a->b direction
+  auto& a = *net.processor("a");
+  auto& b = *net.processor("b");
+  int value = 0;
+  Time received = at_us(-1), worked;
+  Process& r = b.create("reader", Priority::high);
+  b.start(r, receive(r, orphan, value, 0, received));
+  Process& w = a.create("worker", Priority::low);
+  a.start(w, compute_then_mark(w, 20'000, worked));  // 1 ms, then ends without outputting
+  CHECK(net.kernel().run() == Kernel::Outcome::idle);
+  CHECK(net.kernel().unfinished() == 1);
+  CHECK(received == at_us(-1));
+  // The reader's in (25 cycles) hands the input to b's link engine and deschedules at 1.25 us;
+  // no byte ever comes, so no link event: the run ends when the worker does, at 20 000 cycles.
+  require_waiting_on_link(r, "a.link0 <-> b.link1 a->b input");
+  CHECK(worked == at_cycles20(20'000));
+  CHECK(net.kernel().now() == worked);
+  CHECK(a.processes().empty());
+  REQUIRE(b.processes().size() == 1);
+  CHECK(b.processes().front() == &r);
+  CHECK(net.connections().front().link->bytes(t800emu::link::Side::a) == 0);
+  CHECK(net.blocked_processes() == "  reader on b (high priority): waiting for link a.link0 <-> b.link1 a->b input\n");
+}
+
+TEST_CASE("two processes on linked processors, each inputting from the other first, deadlock on the link", "[deadlock][link]") {
+  Network net(two_nodes_and_a_link());
+  Channel<int> ab{"ab"}, ba{"ba"};
+  REQUIRE(net.join(ab, "a", "b"));
+  REQUIRE(net.join(ba, "b", "a"));
+  auto& a = *net.processor("a");
+  auto& b = *net.processor("b");
+  // p1 on a: ba ? x; ab ! x     p2 on b: ab ? x; ba ! x
+  Process& p1 = a.create("p1", Priority::low);
+  a.start(p1, relay(p1, ba, ab));
+  Process& p2 = b.create("p2", Priority::high);
+  b.start(p2, relay(p2, ab, ba));
+  CHECK(net.kernel().run() == Kernel::Outcome::idle);
+  CHECK(net.kernel().unfinished() == 2);
+  require_waiting_on_link(p1, "a.link0 <-> b.link1 b->a input");
+  require_waiting_on_link(p2, "a.link0 <-> b.link1 a->b input");
+  // Both deschedule after their in (25 cycles = 1.25 us); no byte moves on either wire.
+  CHECK(net.kernel().now() == at_cycles20(costs::in_word()));
+  CHECK(net.blocked_processes() ==
+        "  p1 on a (low priority): waiting for link a.link0 <-> b.link1 b->a input\n"
+        "  p2 on b (high priority): waiting for link a.link0 <-> b.link1 a->b input\n");
 }

@@ -26,8 +26,10 @@ Process& Processor::create(std::string name, Priority pri) {
   } else {
     slot = static_cast<std::uint32_t>(slots_.size());
     slots_.emplace_back();
+    slot_epochs_.push_back(0);
   }
   p->slot = slot;
+  p->wake_epoch = slot_epochs_[slot];
   slots_[slot] = std::move(p);
   return *slots_[slot];
 }
@@ -115,11 +117,14 @@ void Processor::interrupt_current() {
   ++preemptions_;
 }
 
-void Processor::dispatch(Process& p, std::uint64_t latency_cycles) {
+void Processor::dispatch(Process& p, std::uint64_t latency_cycles, bool resumes_interrupted) {
   current_ = &p;
   p.set_wait_state({occam::WaitState::Kind::running, {}});
-  if (p.priority() == Priority::low) {
-    // The deadline is the second timeslice tick after the process took the CPU.
+  if (p.priority() == Priority::low && !resumes_interrupted) {
+    // The deadline is the second timeslice tick after the process took the CPU from the low
+    // queue. An interrupted process that gets the CPU back keeps its deadline: the T800 counts
+    // timeslice ticks while high-priority work runs (t800-timing.md §5, "one to two periods"),
+    // so preemptions do not extend a low process's allowance.
     const std::int64_t period = facts::timeslice_ns * 1000;
     const std::int64_t now = kernel_.now().ps();
     timeslice_deadline_ = sim::Time::at(sim::Duration::ps(
@@ -135,7 +140,7 @@ void Processor::dispatch_next() {
     ready_[0].pop_front();
     dispatch(*p, interrupted_ != nullptr ? facts::preempt_latency_cycles : 0);
   } else if (interrupted_ != nullptr) {
-    dispatch(*std::exchange(interrupted_, nullptr), 0);
+    dispatch(*std::exchange(interrupted_, nullptr), 0, true);
   } else if (!ready_[1].empty()) {
     Process* p = ready_[1].front();
     ready_[1].pop_front();
@@ -215,6 +220,7 @@ void Processor::make_ready(Process& p) {
 void Processor::terminate(Process& p) {
   const std::uint32_t slot = p.slot;
   current_ = nullptr;
+  slot_epochs_[slot] = p.wake_epoch + 1;  // voids every wake-up p left pending
   slots_[slot].reset();
   free_slots_.push_back(slot);
   dispatch_next();
@@ -250,8 +256,9 @@ void Processor::on_wake(void* self, std::uint64_t arg) {
   Process& p = *cpu.slots_[slot];
   const auto kind = p.wait_state().kind;
   if (p.wake_epoch != epoch) return;
-  if (kind != occam::WaitState::Kind::timer && kind != occam::WaitState::Kind::alt) return;
-  cpu.make_ready(p);
+  if (kind == occam::WaitState::Kind::timer || (kind == occam::WaitState::Kind::alt && p.alt_guard_ready())) {
+    cpu.make_ready(p);
+  }
 }
 
 // Instruction sequences for the occam primitives (docs/cost-model.md, "channels, ALT, PAR").
@@ -264,12 +271,15 @@ std::uint32_t Processor::cycles(occam::Operation op, std::uint32_t bytes) const 
       return setup + cyc(Instr::out_base) + 2 * words(bytes);
     case Operation::input: return setup + cyc(Instr::in_base) + 2 * words(bytes);
     case Operation::alt_start: return cyc(Instr::alt);
+    case Operation::timer_alt_start: return cyc(Instr::talt);
     case Operation::enable_channel_ready: return cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::enbc_ready);
     case Operation::enable_channel_not_ready: return cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::enbc_not_ready);
     case Operation::enable_timer: return cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::enbt);
     case Operation::enable_skip: return cyc(Instr::ldc) + cyc(Instr::enbs);
     case Operation::alt_wait_ready: return cyc(Instr::altwt_ready);
     case Operation::alt_wait_block: return cyc(Instr::altwt_wait);
+    case Operation::timer_alt_wait_ready: return cyc(Instr::taltwt_ready);
+    case Operation::timer_alt_wait_block: return cyc(Instr::taltwt_wait);
     case Operation::disable_channel: return 2 * cyc(Instr::ldc) + cyc(Instr::ldl) + cyc(Instr::disc);
     case Operation::disable_timer: return 2 * cyc(Instr::ldc) + cyc(Instr::ldl) + cyc(Instr::dist);
     case Operation::disable_skip: return 2 * cyc(Instr::ldc) + cyc(Instr::diss);

@@ -256,9 +256,9 @@ TEST_CASE("a high-priority process readied by a low one's output takes over at t
   Channel<int> c{"c"};
   int value = 0;
   Time got, sent, done;
-  // h: in (25 cycles), waits from 1.25 us. l: out (28 cycles) completes at 53 cycles = 2.65 us and
+  // h: in (25 cycles), waits from 1.25 us. l: out (27 cycles) completes at 52 cycles = 2.6 us and
   // makes h ready while l is running its own code; l gives way when it next spends: h runs after
-  // the preemption latency, at 2.65 + 0.95 = 3.6 us; l does its 100 cycles after that, to 8.6 us.
+  // the preemption latency, at 2.6 + 0.95 = 3.55 us; l does its 100 cycles after that, to 8.55 us.
   Process& h = cpu.create("h", Priority::high);
   cpu.start(h, receive(h, c, value, 0, got));
   Process& l = cpu.create("l", Priority::low);
@@ -267,7 +267,7 @@ TEST_CASE("a high-priority process readied by a low one's output takes over at t
   CHECK(value == 17);
   CHECK(sent == at_cycles20(costs::in_word() + costs::out_word()));
   CHECK(got == sent + cycles20(costs::preempt()));
-  CHECK(got == at_ns(3'600));
+  CHECK(got == at_ns(3'550));
   CHECK(done == got + cycles20(100));
   CHECK(cpu.preemptions() == 1);
 }
@@ -378,10 +378,11 @@ TEST_CASE("a burst is converted to time once, so 7 cycles at 17.5 MHz last exact
 TEST_CASE("the same code takes fewer picoseconds on a faster speed grade", "[scheduling][clock]") {
   struct Grade {
     const char* mhz;
-    std::int64_t ps_per_28_cycles;  // out of a word: 28 cycles = round(28 x 400 000 / k) ps
+    std::int64_t ps_per_27_cycles;  // out of a word: 27 cycles = round(27 x 400 000 / k) ps
   };
-  const Grade g = GENERATE(Grade{"17.5", 1'600'000}, Grade{"20", 1'400'000}, Grade{"25", 1'120'000},
-                           Grade{"30", 933'333}, Grade{"35", 800'000});
+  const Grade g = GENERATE(Grade{"17.5", 1'542'857},  // 10 800 000 / 7 = 1 542 857.14
+                           Grade{"20", 1'350'000}, Grade{"25", 1'080'000}, Grade{"30", 900'000},
+                           Grade{"35", 771'429});     // 10 800 000 / 14 = 771 428.57
   CAPTURE(g.mhz);
   Kernel k;
   Processor cpu(k, "cpu", *Clock::from_speed_grade(g.mhz));
@@ -394,18 +395,18 @@ TEST_CASE("the same code takes fewer picoseconds on a faster speed grade", "[sch
   Process& p = cpu.create("p", Priority::high);
   cpu.start(p, send(p, c, 3, 0, sent));
   CHECK(k.run() == Kernel::Outcome::finished);
-  CHECK(sent == at_ps(g.ps_per_28_cycles));
+  CHECK(sent == at_ps(g.ps_per_27_cycles));
 }
 
-// Found while writing these tests: Processor::interrupt_current keeps cycles_in(burst_end - now)
-// cycles of a preempted burst, rounded up. When the burst is preempted at the instant it starts,
-// that is cycles_in(cycles(n)), which at 17.5 MHz is n + 1 whenever cycles(n) was rounded up
-// (cycles(1) = 57 143 ps > 57 142.857 ps): the low process is charged a cycle it never ran.
-// (on_burst_end's timeslice remainder has the same rounding.) See also time_tests.cpp.
+// Processor::interrupt_current keeps cycles_in(burst_end - now) cycles of a preempted burst. When
+// the burst is preempted at the instant it starts, that is cycles_in(cycles(n)), which must be n
+// even where cycles(n) was rounded up (17.5 MHz: cycles(1) = 57 143 ps > 57 142.857 ps), or the
+// low process is charged a cycle it never ran (on_burst_end's timeslice remainder uses the same
+// rule). See also time_tests.cpp.
 //
 // Here the environment hands l's token to h, so h becomes ready exactly when l starts a 1-cycle
 // burst: l should end one cycle (cycles(1)) after h ends.
-TEST_CASE("a low-priority burst preempted at the instant it starts keeps exactly its cycles", "[scheduling][preemption][clock][!mayfail]") {
+TEST_CASE("a low-priority burst preempted at the instant it starts keeps exactly its cycles", "[scheduling][preemption][clock]") {
   const char* mhz = GENERATE("20", "17.5");
   CAPTURE(mhz);
   Kernel k;
@@ -425,16 +426,16 @@ TEST_CASE("a low-priority burst preempted at the instant it starts keeps exactly
   CHECK(done - got == clock.cycles(1));
 }
 
-// Found while writing these tests: Process::wake_epoch, which voids stale timer wake-ups, starts at
-// 0 for every new Process, but Processor reuses slots (free_slots_) and on_wake identifies the
-// process by (slot, epoch). A process that ends with a cancelled wake-up pending (an ALT won by a
-// channel before its timeout) leaves an event (slot s, epoch 1) behind; the next process created
-// in slot s reaches epoch 1 at its first timer wait and is woken by that stale event, early.
+// Processor reuses slots (free_slots_) and on_wake identifies the process by (slot, epoch). A
+// process that ends with a cancelled wake-up pending (an ALT won by a channel before its timeout)
+// leaves an event (slot s, epoch e) behind. Were epochs to restart at 0 for each new Process, the
+// next process created in slot s would reach epoch e at its first timer wait and be woken by that
+// stale event, early; epochs therefore increase per slot.
 //
 // Here: an ALT with a timeout AFTER t + 1000 (t = 0) is won by a channel at 11 us; after that PAR,
-// a second PAR's branches reuse the slots and wait for AFTER 5000. The one in the ALT's old slot is
-// woken at 1001 us. Both should read timer 0 AFTER 5000.
-TEST_CASE("a timer wake-up cancelled by an ended process does not wake a later process in its slot", "[scheduling][timer][!mayfail]") {
+// a second PAR's branches reuse the slots and wait for AFTER 5000. With epochs per process the one
+// in the ALT's old slot would be woken at 1001 us. Both must read timer 0 AFTER 5000.
+TEST_CASE("a timer wake-up cancelled by an ended process does not wake a later process in its slot", "[scheduling][timer]") {
   Kernel k;
   Processor cpu(k, "cpu", Clock::mhz20());
   Channel<int> c{"c"};
@@ -446,18 +447,34 @@ TEST_CASE("a timer wake-up cancelled by an ended process does not wake a later p
   CHECK(t800emu::occam::after(clock[1], 5000));
 }
 
-// Processor::dispatch computes a new timeslice deadline every time a low-priority process is
-// dispatched, including when the process a high-priority one interrupted gets the CPU back
-// (dispatch_next: "dispatch(*std::exchange(interrupted_, nullptr), 0)"). docs/architecture.md
-// (Timeslicing) states this choice and that no source covers the case. Its consequence: a
-// high-priority process that wakes more often than every 1.024 ms pushes the deadline back for
-// ever, and the other low-priority processes do not run until the running one ends. Here l2
-// waits about 5 ms, against t800-timing.md §5's worst wait of 2n - 2 = 2 timeslice periods for
-// n = 2 low-priority processes (H), plus the high-priority time (1% here).
+TEST_CASE("the environment reuses the slots of ended processes without their stale wake-ups", "[scheduling][timer][environment]") {
+  // The same scenario in the environment (1 us ticks, no cost): the second PAR's branches take
+  // the first PAR's slots, and the ALT's cancelled timeout at 1001 us must not wake either.
+  Kernel k;
+  Environment env(k);
+  Channel<int> c{"c"};
+  std::uint32_t clock[2] = {0, 0};
+  Process& m = env.create("main", Priority::high);
+  env.start(m, reuse_scenario(m, c, clock));
+  CHECK(k.run() == Kernel::Outcome::finished);
+  CHECK(t800emu::occam::after(clock[0], 5000));
+  CHECK(t800emu::occam::after(clock[1], 5000));
+  CHECK(env.processes().empty());  // every process ended and gave its slot back
+}
+
+// A low-priority process's timeslice deadline is the second 1.024 ms tick after it took the CPU
+// from the low queue (architecture.md, Timeslicing). When a high-priority process interrupts it,
+// it keeps that deadline on getting the CPU back; were the deadline recomputed then, a
+// high-priority process waking more often than every 1.024 ms would push it back for ever and
+// the other low-priority processes would not run until the running one ended (l2 would wait
+// about 5 ms, against t800-timing.md §5's worst wait of 2n - 2 = 2 timeslice periods for n = 2
+// low-priority processes, H).
 //
-// h: every 500 us, 100 cycles. l1, l2: 100 chunks of 1000 cycles (5 ms) each. l2 should have
-// finished a chunk within 3 periods (3072 us).
-TEST_CASE("a periodic high-priority process does not stop the timeslicing of low-priority ones", "[scheduling][timeslice][!mayfail]") {
+// h: every 500 us, 100 cycles. l1, l2: 100 chunks of 1000 cycles (50 us) each. h reads the
+// clock (4 cycles) and waits (tin 33 cycles), so l1 takes the CPU at 37 cycles = 1.85 us; the
+// ticks are at 1024 and 2048 us, so l1 is cut at 2048 us (h ran at 501, 1001, 1501, 2001 us and
+// is idle until 2501 us); l2 then runs its first chunk, 50 us, to 2098 us.
+TEST_CASE("a periodic high-priority process does not stop the timeslicing of low-priority ones", "[scheduling][timeslice]") {
   Kernel k;
   Processor cpu(k, "cpu", Clock::mhz20());
   std::vector<ChunkEnd> ends;
@@ -472,6 +489,6 @@ TEST_CASE("a periodic high-priority process does not stop the timeslicing of low
   CAPTURE(describe(runs));
   REQUIRE(runs.size() >= 2);
   CHECK(runs[1].process == "l2");
-  CHECK(runs[1].first < at_us(3 * 1024));
+  CHECK(runs[1].first == at_us(2 * 1024) + cycles20(1000));
   CHECK(cpu.timeslices() > 0);
 }

@@ -486,7 +486,7 @@ TEST_CASE("prefix_bytes: one nfix down to -16", "[costs][prefix]") {
 //   e in 0..15: op e;  e >= 16: prefix(pfix, e >> 4); op e&15;  e < 0: prefix(nfix, (~e) >> 4); op e&15
 // so one nfix reaches down to -256 (nfix 15; op 0 = ~15 << 4 = -256) and -257 needs two.
 // Example: -17 is `nfix 1; ldc 15`: Oreg = ~1 << 4 = #FFFFFFE0, | 15 = #FFFFFFEF = -17.
-TEST_CASE("prefix_bytes: nfix encodes (~n) >> 4, so one nfix reaches -256", "[costs][prefix][!mayfail]") {
+TEST_CASE("prefix_bytes: nfix encodes (~n) >> 4, so one nfix reaches -256", "[costs][prefix]") {
   using t800::prefix_bytes;
   CHECK(prefix_bytes(-17) == 1);    // nfix 1; op 15
   CHECK(prefix_bytes(-256) == 1);   // nfix 15; op 0
@@ -497,7 +497,7 @@ TEST_CASE("prefix_bytes: nfix encodes (~n) >> 4, so one nfix reaches -256", "[co
   CHECK(prefix_bytes(std::numeric_limits<std::int32_t>::min()) == 7);
 }
 
-TEST_CASE("a := -2.0 (folded) costs ldc #C0000000 with 7 prefixes, stl", "[costs][prefix][!mayfail]") {
+TEST_CASE("a := -2.0 (folded) costs ldc #C0000000 with 7 prefixes, stl", "[costs][prefix]") {
   Machine m;
   Workspace ws(m.p, MemoryConfig{}, {});
   Real32 a(ws);
@@ -533,8 +533,8 @@ TEST_CASE("a := b + 0.0 and a := b * 0.0 charge the fpldzero of the constant", "
 
 // Selector codes above 15 need a pfix on their ldc: fpudivby2 is selector #11 and fpumulby2 #12
 // (fpuabs #0B, fpur32tor64 #07 and fpur64tor32 #08 fit one nibble). Workspace::fpu_selector
-// charges `ldc` with operand 0 for all of them.
-TEST_CASE("fpudivby2 is ldc #11 with one pfix, then fpentry and fpudivby2", "[costs][!mayfail]") {
+// charges the `ldc` with the selector code as its operand (selector_code, cost_table.hpp).
+TEST_CASE("fpudivby2 is ldc #11 with one pfix, then fpentry and fpudivby2", "[costs]") {
   Machine m;
   Workspace ws(m.p, MemoryConfig{}, {});
   ws.fpu_selector(Instr::fpudivby2);

@@ -6,7 +6,8 @@
 //    pfix when n > 15; a constant (VAL) lives in the code's constant table: `ldc k; ldpi; fpldnl`
 //    (0.0 is fpldzero);
 //  - + and * with a variable or constant operand use the fused load-and-operate instructions
-//    (fpldnladd, fpldnlmul); - and / load both operands and use fpsub/fpdiv;
+//    (fpldnladd, fpldnlmul); - and / load both operands and use fpsub/fpdiv; x * 2.0, 2.0 * x
+//    and x / 2.0 are fpumulby2 / fpudivby2;
 //  - intermediate results stay on the 3-deep FPU stack and cost no load; operands are evaluated
 //    deepest first (Sethi–Ullman), with fprev when that puts a - or / the wrong way round, and a
 //    spill to a temporary if an expression needs more than three registers;
@@ -17,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
 #include "emulator/t800/workspace.hpp"
 
@@ -179,21 +181,43 @@ F apply(BinOp op, F a, F b) {
 }
 
 template <class F>
+[[gnu::always_inline]] inline bool is_constant(const Operand<F>& o, F v) {
+  return o.kind == Operand<F>::Kind::constant && o.value == v;
+}
+
+// A leaf the fused load-and-operate instructions can take: a variable or a constant in the
+// constant table. 0.0 is not in the table (it is fpldzero), so it is not addressable (occ21
+// mapfpexp: "we can use FPLDZEROxx").
+template <class F>
+[[gnu::always_inline]] inline bool addressable(const Operand<F>& o) {
+  return o.leaf() && !is_constant(o, F{0});
+}
+
+template <class F>
 [[gnu::always_inline]] inline Fp<F> binary(Workspace& ws, Operand<F> a, Operand<F> b, BinOp op) {
   const F value = apply(op, a.value, b.value);
   if (a.kind == Operand<F>::Kind::constant && b.kind == Operand<F>::Kind::constant) {
     return Fp<F>::folded(ws, value);  // constant folding: no code
   }
+  // x * 2.0 and x / 2.0: fpumulby2 / fpudivby2 (occ21 tfpexp, "look for some optimisations");
+  // mapfpexp first swaps a 2.0 on the left of * to the right.
+  if (op == BinOp::mul && is_constant(a, F{2})) std::swap(a, b);
+  if ((op == BinOp::mul || op == BinOp::div) && is_constant(b, F{2})) {
+    push(ws, a);
+    ws.fpu_selector(op == BinOp::mul ? Instr::fpumulby2 : Instr::fpudivby2);
+    return Fp<F>(ws, value, a.depth);
+  }
   const bool fusable = op == BinOp::add || op == BinOp::mul;
   const Instr fused = op == BinOp::add ? FpTraits<F>::load_add : FpTraits<F>::load_mul;
-  if (fusable && b.leaf() && !(b.kind == Operand<F>::Kind::constant && b.value == F{0})) {
+  if (fusable && addressable(b)) {
     push(ws, a);
     address(ws, b);
     ws.op(fused);
     return Fp<F>(ws, value, std::max<std::uint8_t>(a.depth, 2));
   }
-  if (fusable && a.leaf() && !(a.kind == Operand<F>::Kind::constant && a.value == F{0})) {
-    address(ws, a);  // b is on the stack; + and * commute
+  if (fusable && addressable(a)) {
+    push(ws, b);  // on the stack already, or 0.0 (fpldzero); + and * commute
+    address(ws, a);
     ws.op(fused);
     return Fp<F>(ws, value, std::max<std::uint8_t>(b.depth, 2));
   }
@@ -206,10 +230,16 @@ template <class F>
     if (!fusable) ws.op(Instr::fprev);
   }
   if (depth > 3) {
-    // Spill one operand to a workspace temporary and reload it.
+    // Spill the right operand to a workspace temporary and reload it onto the left (occ21
+    // tfpexp: "right; ldlp temp; fpstnl; left; ldlp temp; fpldnlop"): + and * reload with the
+    // fused instruction, - and / with fpldnl and the plain op.
     ws.op(Instr::ldlp, ws.size_words());
     ws.op(FpTraits<F>::store);
     ws.op(Instr::ldlp, ws.size_words());
+    if (fusable) {
+      ws.op(fused);
+      return Fp<F>(ws, value, 3);
+    }
     ws.op(FpTraits<F>::load);
     depth = 3;
   }

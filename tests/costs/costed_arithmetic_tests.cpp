@@ -141,6 +141,36 @@ const std::vector<Case>& real32_table() {
        // fpldzerosn; ldlp b; fpldnlmulsn; ldlp a; fpstnlsn; fpchkerr
        cy::fpldzerosn + cy::ldlp + cy::fpldnlmulsn + kStoreSn},
 
+      {"a := (b - c) + 0.0 (0.0 onto the stack result: fpldzero; fpadd)",
+       [](Workspace& ws) { Real32 a(ws), b(ws, 2), c(ws, 3); a = (b - c) + Const<float>{0.0f}; },
+       // ldlp b; fpldnlsn; ldlp c; fpldnlsn; fpsub; fpldzerosn; fpadd; ldlp a; fpstnlsn; fpchkerr
+       2 * cy::ldlp + 2 * cy::fpldnlsn + cy::fpsub + cy::fpldzerosn + cy::fpadd + kStoreSn},
+
+      // ---- 2.0: occ21 mapfpexp puts a 2.0 of * on the right; tfpexp then emits fpumulby2 /
+      // fpudivby2, selector #12 / #11 (one pfix on the ldc)
+      {"a := 2.0 * b (swapped: fpumulby2)",
+       [](Workspace& ws) { Real32 a(ws), b(ws, 2); a = Const<float>{2.0f} * b; },
+       // ldlp b; fpldnlsn; pfix 1; ldc 2; fpentry; fpumulby2; ldlp a; fpstnlsn; fpchkerr
+       cy::ldlp + cy::fpldnlsn + cy::ldc + 1 * kPrefix + cy::fpentry + cy::fpumulby2 + kStoreSn},
+      {"a := two * (b - c), two a VAL (fpumulby2 on the stack result)",
+       [](Workspace& ws) {
+         Real32 a(ws), b(ws, 2), c(ws, 3);
+         const Real32 two = Real32::val(ws, 2.0f);
+         a = two * (b - c);
+       },
+       // ldlp b; fpldnlsn; ldlp c; fpldnlsn; fpsub; pfix 1; ldc 2; fpentry; fpumulby2;
+       // ldlp a; fpstnlsn; fpchkerr
+       2 * cy::ldlp + 2 * cy::fpldnlsn + cy::fpsub + cy::ldc + 1 * kPrefix + cy::fpentry + cy::fpumulby2 +
+           kStoreSn},
+      {"a := 2.0 / b (only a right operand of / is special: loaded, fpdivsn)",
+       [](Workspace& ws) { Real32 a(ws), b(ws, 2); a = Const<float>{2.0f} / b; },
+       // pfix 4; ldc 0; ldpi; fpldnlsn; ldlp b; fpldnlsn; fpdivsn; ldlp a; fpstnlsn; fpchkerr
+       cy::ldc_table + cy::ldpi + cy::fpldnlsn + cy::ldlp + cy::fpldnlsn + cy::fpdivsn + kStoreSn},
+      {"a := b + 2.0 (only * and / are special: fused add of the constant)",
+       [](Workspace& ws) { Real32 a(ws), b(ws, 2); a = b + Const<float>{2.0f}; },
+       // ldlp b; fpldnlsn; pfix 4; ldc 0; ldpi; fpldnladdsn; ldlp a; fpstnlsn; fpchkerr
+       cy::ldlp + cy::fpldnlsn + cy::ldc_table + cy::ldpi + cy::fpldnladdsn + kStoreSn},
+
       // ---- unary minus: fpldzero; x; fpsub — and folding
       {"a := - b",
        [](Workspace& ws) { Real32 a(ws), b(ws, 2); a = -b; },
@@ -324,6 +354,14 @@ const std::vector<Case>& real64_table() {
        [](Workspace& ws) { Real64 a(ws), b(ws, 2); a = b * Const<double>{0.1}; },
        // ldlp b; fpldnldb; pfix 4; ldc 0; ldpi; fpldnlmuldb; ldlp a; fpstnldb; fpchkerr
        cy::ldlp + cy::fpldnldb + cy::ldc_table + cy::ldpi + cy::fpldnlmuldb + kStoreDb},
+      {"REAL64 a := b / 2.0 (fpudivby2)",
+       [](Workspace& ws) { Real64 a(ws), b(ws, 2); a = b / Const<double>{2.0}; },
+       // ldlp b; fpldnldb; pfix 1; ldc 1; fpentry; fpudivby2; ldlp a; fpstnldb; fpchkerr
+       cy::ldlp + cy::fpldnldb + cy::ldc + 1 * kPrefix + cy::fpentry + cy::fpudivby2 + kStoreDb},
+      {"REAL64 a := 0.0 + b (fpldzero, then the variable fused)",
+       [](Workspace& ws) { Real64 a(ws), b(ws, 2); a = Const<double>{0.0} + b; },
+       // fpldzerodb; ldlp b; fpldnladddb; ldlp a; fpstnldb; fpchkerr
+       cy::fpldzerodb + cy::ldlp + cy::fpldnladddb + kStoreDb},
       {"REAL64 a := - b",
        [](Workspace& ws) { Real64 a(ws), b(ws, 2); a = -b; },
        // fpldzerodb; ldlp b; fpldnldb; fpsub; ldlp a; fpstnldb; fpchkerr
@@ -510,9 +548,8 @@ TEST_CASE("a := -2.0 (folded) costs ldc #C0000000 with 7 prefixes, stl", "[costs
 
 // x + 0.0 and x * 0.0 with x a variable: the constant 0.0 is not in the constant table (it is
 // fpldzero), so it cannot be the fused operand; the compiler loads it and fuses the variable:
-// fpldzerosn; ldlp x; fpldnladdsn. The costed code fuses x onto an empty stack instead and never
-// charges the fpldzero.
-TEST_CASE("a := b + 0.0 and a := b * 0.0 charge the fpldzero of the constant", "[costs][!mayfail]") {
+// fpldzerosn; ldlp x; fpldnladdsn.
+TEST_CASE("a := b + 0.0 and a := b * 0.0 charge the fpldzero of the constant", "[costs]") {
   {
     Machine m;
     Workspace ws(m.p, MemoryConfig{}, {});
@@ -550,7 +587,7 @@ TEST_CASE("fpuabs is ldc #0B with no prefix, then fpentry and fpuabs", "[costs]"
 
 // The occ21 code generator (tfpexp, "look for some optimisations") compiles x * 2.0 and x / 2.0
 // with a right operand of 2.0 into fpumulby2 / fpudivby2 on a T800: ldc #12; fpentry; fpumulby2.
-TEST_CASE("a := b * 2.0 and a := b / 2.0 use fpumulby2 / fpudivby2", "[costs][!mayfail]") {
+TEST_CASE("a := b * 2.0 and a := b / 2.0 use fpumulby2 / fpudivby2", "[costs]") {
   {
     Machine m;
     Workspace ws(m.p, MemoryConfig{}, {});
@@ -573,7 +610,7 @@ TEST_CASE("a := b * 2.0 and a := b / 2.0 use fpumulby2 / fpudivby2", "[costs][!m
 
 // occ21 tfpexp, a temporary on the right of + or *: "right; ldlp temp; fpstnl; left; ldlp temp;
 // fpldnlop" — the reload is the fused load-and-add, not fpldnl then fpadd.
-TEST_CASE("a spilled operand of + is reloaded with the fused fpldnladd", "[costs][!mayfail]") {
+TEST_CASE("a spilled operand of + is reloaded with the fused fpldnladd", "[costs]") {
   Machine m;
   Workspace ws(m.p, MemoryConfig{}, {});
   Real32 a(ws), p(ws, 1), q(ws, 2), r(ws, 3), s(ws, 4), t(ws, 5), u(ws, 6), v(ws, 7), w(ws, 8);
@@ -581,4 +618,14 @@ TEST_CASE("a spilled operand of + is reloaded with the fused fpldnladd", "[costs
   // right; ldlp 9; fpstnlsn; left; ldlp 9; fpldnladdsn; ldlp a; fpstnlsn; fpchkerr
   CHECK(m.p.pending() == (4 + 1 + 4 + 1) * cy::ldlp + (2 + 2) * cy::fpldnlsn + 4 * cy::fpldnlmulsn +
                              2 * cy::fpsub + cy::fpstnlsn + cy::fpldnladdsn + kStoreSn);
+}
+
+TEST_CASE("a spilled operand of * is reloaded with the fused fpldnlmul", "[costs]") {
+  Machine m;
+  Workspace ws(m.p, MemoryConfig{}, {});
+  Real32 a(ws), p(ws, 1), q(ws, 2), r(ws, 3), s(ws, 4), t(ws, 5), u(ws, 6), v(ws, 7), w(ws, 8);
+  a = ((p * q) - (r * s)) * ((t * u) - (v * w));
+  // right; ldlp 9; fpstnlsn; left; ldlp 9; fpldnlmulsn; ldlp a; fpstnlsn; fpchkerr
+  CHECK(m.p.pending() == (4 + 1 + 4 + 1) * cy::ldlp + (2 + 2) * cy::fpldnlsn + (4 + 1) * cy::fpldnlmulsn +
+                             2 * cy::fpsub + cy::fpstnlsn + kStoreSn);
 }

@@ -34,6 +34,7 @@ const Const<double> kDHalf{0.5};
 const Const<double> kDZero{0.0};
 const double kDPi = std::bit_cast<double>(0x400921FB54442D18ull);
 const double kDPiErr = std::bit_cast<double>(0x3CA1A62633145C07ull);
+const double kDInexactNaN = std::bit_cast<double>(0x7FF0000080000000ull);  // mathhdr.inc
 const Const<double> kR[8] = {
     Const<double>{2.7204790957888846175E-15}, Const<double>{-7.6429178068910467734E-13},
     Const<double>{1.6058936490371589114E-10}, Const<double>{-2.5052106798274584544E-8},
@@ -167,8 +168,21 @@ void ieee64_quotrem(Workspace& ws) {
   seq(ws, {Instr::ldl, Instr::ldl, Instr::ajw, Instr::ret});
 }
 
+// DARGUMENT.REDUCE reduces only when the exponent of Y exceeds that of Z by at most Max.Diff = 30
+// (exp1 - exp2 <= Max.Diff, both the biased exponents the occam extracts), that is |Y| < 2^32
+// for Z = DPi; otherwise it returns b = FALSE.
+bool reduction_accurate(double y) {
+  constexpr int kMaxDiff = 30;
+  const auto biased_exponent = [](double v) {
+    return static_cast<int>((std::bit_cast<std::uint64_t>(v) >> 52) & 0x7FF);
+  };
+  return biased_exponent(y) - biased_exponent(kDPi) <= kMaxDiff;
+}
+
 // ok, N, XWork := DARGUMENT.REDUCE (X, DPi, DPi.err), costed; the values by IEEE remainder.
-void argument_reduce(Workspace& ws, Real64& xwork, Int32& n, double x) {
+// Returns ok. (For |X| >= 2^32 the first IEEE64QUOTREM is still charged along its normal path:
+// its Places loop is not costed.)
+bool argument_reduce(Workspace& ws, Real64& xwork, Int32& n, Int32& ok, double x) {
   // Three REAL64 parameters by reference, three results.
   seq(ws, {Instr::ldlp, Instr::ldc, Instr::ldpi, Instr::ldc, Instr::ldpi, Instr::stl});
   ws.op(Instr::call, kLibraryCallOffset);
@@ -183,24 +197,38 @@ void argument_reduce(Workspace& ws, Real64& xwork, Int32& n, double x) {
   ieee64_quotrem(ws);  // b, N, X := IEEE64QUOTREM (Y, Z)
   seq(ws, {Instr::stl, Instr::stl});
   // IF (exp1 - exp2) <= Max.Diff
-  seq(ws, {Instr::ldl, Instr::ldl, Instr::sub, Instr::ldc, Instr::gt, Instr::cj_not_taken});
-  // X := X - ((REAL64 ROUND N) * Z.err)
-  Int32 quotient(ws, static_cast<std::int32_t>(std::nearbyint(x / kDPi)));
-  Real64 z_err = Real64::by_reference(ws, kDPiErr);
-  Real64 rem(ws, std::remainder(x, kDPi));
-  rem = rem - (t800::round_from_int32<double>(ws, quotient) * z_err);
-  ieee64_quotrem(ws);  // bprimed, Nprimed, X := IEEE64QUOTREM (X, Z)
-  seq(ws, {Instr::stl, Instr::stl});
-  // b := NOT (b OR bprimed); N := N + Nprimed
-  seq(ws, {Instr::ldl, Instr::ldl, Instr::or_, Instr::eqc, Instr::stl,
-           Instr::ldl, Instr::ldl, Instr::add, Instr::stl});
-  seq(ws, {Instr::ldl, Instr::ldl, Instr::ldl, Instr::ajw, Instr::ret});
+  const bool accurate = reduction_accurate(x);
+  seq(ws, {Instr::ldl, Instr::ldl, Instr::sub, Instr::ldc, Instr::gt});
+  ws.cj(!accurate);
+  std::int32_t quotient_value = 0;
+  double reduced = std::remainder(x, kDPi);
+  if (accurate) {
+    // X := X - ((REAL64 ROUND N) * Z.err)
+    Int32 quotient(ws, static_cast<std::int32_t>(std::nearbyint(x / kDPi)));
+    Real64 z_err = Real64::by_reference(ws, kDPiErr);
+    Real64 rem(ws, reduced);
+    rem = rem - (t800::round_from_int32<double>(ws, quotient) * z_err);
+    ieee64_quotrem(ws);  // bprimed, Nprimed, X := IEEE64QUOTREM (X, Z)
+    seq(ws, {Instr::stl, Instr::stl});
+    // b := NOT (b OR bprimed); N := N + Nprimed
+    seq(ws, {Instr::ldl, Instr::ldl, Instr::or_, Instr::eqc, Instr::stl,
+             Instr::ldl, Instr::ldl, Instr::add, Instr::stl});
+    reduced = std::remainder(rem.value(), kDPi);
+    quotient_value = quotient.value() +
+                     static_cast<std::int32_t>(std::nearbyint((rem.value() - reduced) / kDPi));
+  } else {
+    // TRUE: b := FALSE; IF DNOTFINITE (Z.err) ... TRUE SKIP (DPi.err is finite)
+    seq(ws, {Instr::ldc, Instr::stl});
+    Real64 z_err = Real64::by_reference(ws, kDPiErr);
+    ws.cj(!t800::not_finite(z_err));
+  }
+  seq(ws, {Instr::ldl, Instr::ldl, Instr::ldl, Instr::ajw, Instr::ret});  // RESULT b, N, X
   // Results into ok, N, XWork.
-  const double r = std::remainder(rem.value(), kDPi);
-  const std::int32_t extra = static_cast<std::int32_t>(std::nearbyint((rem.value() - r) / kDPi));
-  n.store(quotient.value() + extra);
-  seq(ws, {Instr::stl, Instr::ldlp, Instr::fpldnldb, Instr::ldlp, Instr::fpstnldb});
-  xwork.preset(r);
+  ok.store(accurate ? 1 : 0);
+  n.store(quotient_value);
+  seq(ws, {Instr::ldlp, Instr::fpldnldb, Instr::ldlp, Instr::fpstnldb});
+  xwork.preset(reduced);
+  return accurate;
 }
 
 Fp<double> dsin_body(Workspace& caller, double X) {
@@ -216,12 +244,16 @@ Fp<double> dsin_body(Workspace& caller, double X) {
     t800::assign_constant(rwork, std::isnan(X) ? X : std::bit_cast<double>(0x7FF0000200000000ull));
     ws.op(Instr::j);
   } else {
-    argument_reduce(ws, xwork, n, X);
+    const bool accurate = argument_reduce(ws, xwork, n, ok, X);
     ok.load();  // IF ok
-    ws.cj(false);
-    primary_range(ws, rwork, xwork, g);
-    set_sign(ws, rwork, n);
-    ws.op(Instr::j);
+    ws.cj(!accurate);
+    if (accurate) {
+      primary_range(ws, rwork, xwork, g);
+      set_sign(ws, rwork, n);
+      ws.op(Instr::j);
+    } else {
+      t800::assign_constant(rwork, kDInexactNaN);  // TRUE: RWork := Dinexact.NaN
+    }
   }
   const double value = load(rwork).value();
   f.leave();
@@ -245,7 +277,7 @@ Fp<double> dcos_body(Workspace& caller, double X) {
     const bool too_large = t800::greater(ws, xwork, kXMax);
     ws.cj(!too_large);
     if (too_large) {
-      t800::assign_constant(rwork, std::bit_cast<double>(0x7FF0000080000000ull));
+      t800::assign_constant(rwork, kDInexactNaN);
       ws.op(Instr::j);
     } else {
       // N := INT32 ROUND ((X + DPiBy2) * DInvPi)

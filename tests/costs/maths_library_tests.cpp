@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -131,12 +132,31 @@ TEST_CASE("DSIN and DCOS (REAL64) of large angles", "[maths][real64]") {
 
 // DARGUMENT.REDUCE (forall/dargred.occ) only reduces when the exponent of X exceeds that of pi by
 // at most Max.Diff = 30, i.e. |X| < 2^32; otherwise it returns ok = FALSE and DSIN returns
-// Dinexact.NaN. The emulation assumes ok and computes the quotient as an INT32 of x / pi, which
-// overflows (undefined behaviour) above 2^31 pi = 6.7e9.
-TEST_CASE("DSIN of |X| >= 2^32 is Dinexact.NaN, as DARGUMENT.REDUCE returns not ok", "[maths][real64][!mayfail]") {
-  CHECK(std::isnan(sin64(5e9).value));
-  CHECK(std::isnan(sin64(1e10).value));
-  CHECK(std::isnan(sin64(-1e12).value));
+// Dinexact.NaN (#7FF0000080000000, mathhdr.inc).
+TEST_CASE("DSIN of |X| >= 2^32 is Dinexact.NaN, as DARGUMENT.REDUCE returns not ok", "[maths][real64]") {
+  const auto dinexact_nan = std::bit_cast<double>(0x7FF0000080000000ull);
+  for (double x : {4294967296.0, -4294967296.0, 5e9, 1e10, -1e12, 1e300}) {
+    INFO("x = " << x);
+    const double r = sin64(x).value;
+    CHECK(std::isnan(r));
+    CHECK(std::bit_cast<std::uint64_t>(r) == std::bit_cast<std::uint64_t>(dinexact_nan));
+  }
+  // just below 2^32 the reduction is accurate
+  const double below = std::nextafter(4294967296.0, 0.0);
+  CHECK(std::abs(sin64(below).value - std::sin(below)) <= 1e-6);
+}
+
+// The not-ok path skips the correction X - N * Z.err, the second IEEE64QUOTREM and the
+// polynomial: after the first IEEE64QUOTREM it is only (dargred.occ, dsinfl.occ)
+//   cj (taken); ldc 0; stl b; ldl Z.err; fpldnldb; fpnotfinite; cj (taken); RESULT ...;
+//   IF ok: cj (taken); RWork := Dinexact.NaN (ldc; stl per word)
+// so it costs less than a normal call (a bound, not a hand sum: the shared part is long).
+TEST_CASE("DSIN of a huge angle charges the not-ok path, cheaper than a normal call", "[maths][real64][costs]") {
+  const Call huge = sin64(1e10);
+  const Call normal = sin64(1e9);
+  INFO("DSIN(1e10) " << huge.cycles << " cycles, DSIN(1e9) " << normal.cycles);
+  CHECK(huge.cycles > 0);
+  CHECK(huge.cycles < normal.cycles);
 }
 
 TEST_CASE("non-finite arguments give NaN", "[maths]") {

@@ -4,16 +4,16 @@
 #include <cmath>
 #include <cstdint>
 
+#include "occam_kernels/inmos_maths_frame.hpp"
+
 namespace t800emu::kernels {
 
 using t800::Const;
 using t800::Instr;
 using t800::Int32;
+using inmos_library::Frame;
 
 namespace {
-
-// A library routine lies far from the caller's code: its call offset needs two pfix bytes.
-constexpr std::int64_t kLibraryCallOffset = 0x400;
 
 // mathhdr.inc constants, by their bit patterns.
 const Const<float> kSMax{std::bit_cast<float>(0x48490FDBu)};
@@ -29,26 +29,6 @@ const float kInexactNaN = std::bit_cast<float>(0x7F800004u);
 // Cody & Waite coefficients, sinfl.occ / cosfl.occ.
 const Const<float> kR0{2.601903036E-6f}, kR1{-1.980741872E-4f}, kR2{8.333025139E-3f},
     kR3{-1.666665668E-1f};
-
-// Frame of a library function: locals from offset 0, then the return address the call
-// instruction saves, then the parameter.
-struct Frame {
-  Workspace& caller;
-  Workspace ws;
-  explicit Frame(Workspace& c) : caller(c), ws(c.process(), c.memory(), c.options()) {}
-  void enter() {
-    ws.allocate(1);  // Iptr saved by call
-    caller.op(Instr::call, kLibraryCallOffset);
-    ws.op(Instr::ajw, -static_cast<std::int64_t>(ws.size_words()));
-  }
-  template <class F>
-  Fp<F> leave(const t800::Real<F>& result) {
-    const F value = load(result).value();  // RESULT RWork: left on the FPU stack
-    ws.op(Instr::ajw, ws.size_words());
-    ws.op(Instr::ret);
-    return Fp<F>(caller, value, 1);
-  }
-};
 
 // (N /\ one) = one: ldl N; ldc 1; and; eqc 1 — the truth value is left in A.
 bool odd(Workspace& ws, const Int32& n) {

@@ -13,16 +13,17 @@
 #include <initializer_list>
 
 #include "occam_kernels/inmos_maths.hpp"
+#include "occam_kernels/inmos_maths_frame.hpp"
 
 namespace t800emu::kernels {
 
 using t800::Const;
 using t800::Instr;
 using t800::Int32;
+using inmos_library::Frame;
+using inmos_library::kLibraryCallOffset;
 
 namespace {
-
-constexpr std::int64_t kLibraryCallOffset = 0x400;
 
 const Const<double> kDPiBy2{std::bit_cast<double>(0x3FF921FB54442D18ull)};
 const Const<double> kDInvPi{std::bit_cast<double>(0x3FD45F306DC9C883ull)};
@@ -44,21 +45,6 @@ const Const<double> kR[8] = {
 void seq(Workspace& ws, std::initializer_list<Instr> instrs) {
   for (Instr i : instrs) ws.op(i);
 }
-
-struct Frame {
-  Workspace& caller;
-  Workspace ws;
-  explicit Frame(Workspace& c) : caller(c), ws(c.process(), c.memory(), c.options()) {}
-  void enter() {
-    ws.allocate(1);
-    caller.op(Instr::call, kLibraryCallOffset);
-    ws.op(Instr::ajw, -static_cast<std::int64_t>(ws.size_words()));
-  }
-  void leave() {
-    ws.op(Instr::ajw, ws.size_words());
-    ws.op(Instr::ret);
-  }
-};
 
 // The Cody & Waite polynomial and the clamp, common to DSIN and DCOS.
 void primary_range(Workspace& ws, Real64& rwork, Real64& xwork, Real64& g) {
@@ -255,9 +241,7 @@ Fp<double> dsin_body(Workspace& caller, double X) {
       t800::assign_constant(rwork, kDInexactNaN);  // TRUE: RWork := Dinexact.NaN
     }
   }
-  const double value = load(rwork).value();
-  f.leave();
-  return Fp<double>(caller, value, 1);
+  return f.leave(rwork);
 }
 
 Fp<double> dcos_body(Workspace& caller, double X) {
@@ -290,9 +274,7 @@ Fp<double> dcos_body(Workspace& caller, double X) {
       set_sign(ws, rwork, n);
     }
   }
-  const double value = load(rwork).value();
-  f.leave();
-  return Fp<double>(caller, value, 1);
+  return f.leave(rwork);
 }
 
 // VAL REAL64 parameters are passed by reference: ldlp x. An expression goes to a temporary.

@@ -1,0 +1,42 @@
+#pragma once
+// The call convention shared by the maths library routines (inmos_maths.cpp, REAL32 SIN/COS;
+// inmos_maths_real64.cpp, REAL64 DSIN/DCOS and the routines DSIN calls): docs/cost-model.md,
+// "The library call convention".
+#include <cstdint>
+
+#include "emulator/t800/costed.hpp"
+
+namespace t800emu::kernels::inmos_library {
+
+// A library routine lies far from the caller's code: its call offset needs two pfix bytes
+// (docs/calibration.md lists this assumption and what it moves).
+inline constexpr std::int64_t kLibraryCallOffset = 0x400;
+
+// The frame of a library function: its locals from offset 0 (allocated in `ws` before enter()),
+// then the return address the call instruction saves, then the parameter (allocated after).
+struct Frame {
+  t800::Workspace& caller;
+  t800::Workspace ws;
+  explicit Frame(t800::Workspace& c) : caller(c), ws(c.process(), c.memory(), c.options()) {}
+
+  // call; ajw -size (one nfix).
+  void enter() {
+    ws.allocate(1);  // Iptr saved by call
+    caller.op(t800::Instr::call, kLibraryCallOffset);
+    ws.op(t800::Instr::ajw, -static_cast<std::int64_t>(ws.size_words()));
+  }
+  // ajw +size; ret.
+  void leave() {
+    ws.op(t800::Instr::ajw, ws.size_words());
+    ws.op(t800::Instr::ret);
+  }
+  // RESULT RWork: loaded onto the FPU stack, then ajw; ret. The caller uses it as a stack value.
+  template <class F>
+  t800::Fp<F> leave(const t800::Real<F>& result) {
+    const F value = load(result).value();
+    leave();
+    return t800::Fp<F>(caller, value, 1);
+  }
+};
+
+}  // namespace t800emu::kernels::inmos_library

@@ -4,6 +4,7 @@
 // whose source tags are used here). docs/cost-model.md explains the choices; `t800emu costs`
 // prints this table. Nothing else in the emulator may hold a T800 number.
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <string_view>
 
@@ -194,12 +195,12 @@ inline constexpr std::array<Fact, 14> kFacts = {{
 // Number of pfix/nfix bytes needed to encode operand n (t800-timing.md §1: each extra 4 bits of
 // operand costs one prefix, one cycle).
 constexpr int prefix_bytes(std::int64_t n) {
-  // Transputer encoding: a positive n > 15 is pfix (n >> 4) then the op; a negative n is
-  // nfix ((~n) >> 4) then the op, and that nfix's own operand is encoded the same way.
-  if (n >= 0 && n < 16) return 0;
-  if (n >= 16) return 1 + prefix_bytes(n >> 4);
-  const std::int64_t m = (~n) >> 4;
-  return 1 + (m < 16 ? 0 : prefix_bytes(m));
+  // Transputer encoding: a positive n > 15 is pfix (n >> 4) then the op, so one pfix per
+  // nibble after the first; a negative n is nfix ((~n) >> 4) then the op, and that nfix's own
+  // operand (>= 0) is encoded the same way. ((w - 1) / 4 is 0 for w = 0.)
+  const auto pfixes = [](std::uint64_t m) { return (static_cast<int>(std::bit_width(m)) - 1) / 4; };
+  if (n >= 0) return pfixes(static_cast<std::uint64_t>(n));
+  return 1 + pfixes(static_cast<std::uint64_t>((~n) >> 4));
 }
 
 // Selector codes of the sequence ops (ldc code; fpentry), from the T800 opcode list [T4NB];

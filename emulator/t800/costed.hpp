@@ -47,16 +47,47 @@ inline constexpr std::int64_t kConstantTableOffset = 0x40;
 
 enum class BinOp { add, sub, mul, div };
 
-// Where an operand is before the operator uses it.
+// Where an operand is before the operator uses it, and what the two ways of using it cost
+// (computed once, when the operand is made: a Real's slot never changes).
 template <class F>
 struct Operand {
   enum class Kind : std::uint8_t { local, by_reference, constant, stack };
   F value;
   Kind kind;
-  std::uint16_t slot = 0;   // local: the variable; by_reference: the slot holding its address
-  std::uint8_t depth = 1;   // stack registers needed to compute it
+  std::uint8_t depth = 1;  // stack registers needed to compute it
+  Cost address{};          // what precedes fpldnl / fpldnladd / fpldnlmul (nothing on the stack)
+  Cost push{};             // loading it onto the FPU stack (nothing if it is already there)
   bool leaf() const { return kind != Kind::stack; }
 };
+
+namespace detail {
+
+// ldc #40; ldpi: a constant's address in the constant table.
+inline constexpr Cost kConstantAddress = Cost::of(Instr::ldc, kConstantTableOffset) + Cost::of(Instr::ldpi);
+
+template <class F>
+[[gnu::always_inline]] inline Operand<F> local_operand(F value, std::uint16_t slot) {
+  const Cost address = Cost::of(Instr::ldlp, slot);
+  return {value, Operand<F>::Kind::local, 1, address, address + Cost::of(FpTraits<F>::load)};
+}
+template <class F>
+[[gnu::always_inline]] inline Operand<F> by_reference_operand(F value, std::uint16_t slot) {
+  const Cost address = Cost::of(Instr::ldl, slot);
+  return {value, Operand<F>::Kind::by_reference, 1, address, address + Cost::of(FpTraits<F>::load)};
+}
+// 0.0 is not in the constant table: it is fpldzero.
+template <class F>
+[[gnu::always_inline]] inline Operand<F> constant_operand(F value) {
+  constexpr Cost load = kConstantAddress + Cost::of(FpTraits<F>::load);
+  constexpr Cost zero = Cost::of(FpTraits<F>::zero);
+  return {value, Operand<F>::Kind::constant, 1, kConstantAddress, value == F{0} ? zero : load};
+}
+template <class F>
+[[gnu::always_inline]] inline Operand<F> stack_operand(F value, std::uint8_t depth) {
+  return {value, Operand<F>::Kind::stack, depth, {}, {}};
+}
+
+}  // namespace detail
 
 template <class F>
 class Fp;
@@ -65,18 +96,28 @@ class Fp;
 template <class F>
 class Real {
  public:
-  Real(Workspace& ws, F initial = F{}) : ws_(&ws), slot_(ws.allocate(FpTraits<F>::words)), value_(initial) {}
+  Real(Workspace& ws, F initial = F{})
+      : ws_(&ws), slot_(ws.allocate(FpTraits<F>::words)), value_(initial),
+        kind_(Operand<F>::Kind::local) {
+    const Operand<F> o = detail::local_operand(value_, slot_);
+    address_ = o.address;
+    push_ = o.push;
+  }
   // A VAL: a compile-time constant with a name. It takes no workspace; expressions of VALs
   // alone are folded by the compiler and cost nothing.
   static Real val(Workspace& ws, F value) {
-    Real r(ws, value, 0);
-    r.constant_ = true;
+    Real r(ws, value, 0, Operand<F>::Kind::constant);
+    const Operand<F> o = detail::constant_operand(value);
+    r.address_ = o.address;
+    r.push_ = o.push;
     return r;
   }
   // A VAL REAL64 parameter passed by reference: its address is in `slot`.
   static Real by_reference(Workspace& ws, F value) {
-    Real r(ws, value, ws.allocate(1));
-    r.by_reference_ = true;
+    Real r(ws, value, ws.allocate(1), Operand<F>::Kind::by_reference);
+    const Operand<F> o = detail::by_reference_operand(value, r.slot_);
+    r.address_ = o.address;
+    r.push_ = o.push;
     return r;
   }
   Real(const Real&) = delete;
@@ -85,24 +126,25 @@ class Real {
   F value() const { return value_; }
   std::uint16_t slot() const { return slot_; }
   Workspace& workspace() const { return *ws_; }
-  bool is_constant() const { return constant_; }
-  Operand<F> operand() const {
-    if (constant_) return {value_, Operand<F>::Kind::constant, 0, 1};
-    return {value_, by_reference_ ? Operand<F>::Kind::by_reference : Operand<F>::Kind::local, slot_, 1};
-  }
+  bool is_constant() const { return kind_ == Operand<F>::Kind::constant; }
+  Operand<F> operand() const { return {value_, kind_, 1, address_, push_}; }
 
   Real& operator=(Fp<F> e);
   Real& operator=(const Real& other);  // word copies with ldl/stl
   // Initialise without cost (off-line data present before the timed code runs).
-  void preset(F v) { value_ = v; }
+  void preset(F v) {
+    value_ = v;
+    if (is_constant()) push_ = detail::constant_operand(v).push;  // 0.0 is fpldzero
+  }
 
  private:
-  Real(Workspace& ws, F v, std::uint16_t slot) : ws_(&ws), slot_(slot), value_(v) {}
+  Real(Workspace& ws, F v, std::uint16_t slot, typename Operand<F>::Kind kind)
+      : ws_(&ws), slot_(slot), value_(v), kind_(kind) {}
   Workspace* ws_;
   std::uint16_t slot_;
   F value_;
-  bool by_reference_ = false;
-  bool constant_ = false;
+  typename Operand<F>::Kind kind_;
+  Cost address_, push_;
 };
 
 // A compile-time constant (occam VAL): folded by the compiler, loaded from the constant table.
@@ -111,7 +153,7 @@ class Const {
  public:
   constexpr explicit Const(F v) : value_(v) {}
   F value() const { return value_; }
-  Operand<F> operand() const { return {value_, Operand<F>::Kind::constant, 0, 1}; }
+  Operand<F> operand() const { return detail::constant_operand(value_); }
 
  private:
   F value_;
@@ -132,7 +174,7 @@ class Fp {
   bool is_folded() const { return folded_; }
   Workspace& workspace() const { return *ws_; }
   Operand<F> operand() const {
-    return {value_, folded_ ? Operand<F>::Kind::constant : Operand<F>::Kind::stack, 0, depth_};
+    return folded_ ? detail::constant_operand(value_) : detail::stack_operand(value_, depth_);
   }
 
  private:
@@ -144,33 +186,15 @@ class Fp {
 
 namespace detail {
 
-// Address part of a load: what precedes fpldnl / fpldnladd / fpldnlmul.
-template <class F>
-[[gnu::always_inline]] inline void address(Workspace& ws, const Operand<F>& o) {
-  switch (o.kind) {
-    case Operand<F>::Kind::local: ws.op(Instr::ldlp, o.slot); break;
-    case Operand<F>::Kind::by_reference: ws.op(Instr::ldl, o.slot); break;
-    case Operand<F>::Kind::constant:
-      ws.op(Instr::ldc, kConstantTableOffset);
-      ws.op(Instr::ldpi);
-      break;
-    case Operand<F>::Kind::stack: break;
-  }
-}
-
+// Loading an operand onto the FPU stack: `address; fpldnl`, fpldzero for 0.0, nothing if it is
+// already on the stack.
 template <class F>
 [[gnu::always_inline]] inline void push(Workspace& ws, const Operand<F>& o) {
-  if (!o.leaf()) return;  // already on the stack
-  if (o.kind == Operand<F>::Kind::constant && o.value == F{0}) {
-    ws.op(FpTraits<F>::zero);
-    return;
-  }
-  address(ws, o);
-  ws.op(FpTraits<F>::load);
+  ws.charge(o.push);
 }
 
 template <class F>
-F apply(BinOp op, F a, F b) {
+[[gnu::always_inline]] inline F apply(BinOp op, F a, F b) {
   switch (op) {
     case BinOp::add: return a + b;
     case BinOp::sub: return a - b;
@@ -201,56 +225,54 @@ template <class F>
   }
   // x * 2.0 and x / 2.0: fpumulby2 / fpudivby2 (occ21 tfpexp, "look for some optimisations");
   // mapfpexp first swaps a 2.0 on the left of * to the right.
-  if (op == BinOp::mul && is_constant(a, F{2})) std::swap(a, b);
-  if ((op == BinOp::mul || op == BinOp::div) && is_constant(b, F{2})) {
-    push(ws, a);
-    ws.fpu_selector(op == BinOp::mul ? Instr::fpumulby2 : Instr::fpudivby2);
-    return Fp<F>(ws, value, a.depth);
+  if (op == BinOp::mul || op == BinOp::div) {
+    if (op == BinOp::mul && is_constant(a, F{2})) std::swap(a, b);
+    if (is_constant(b, F{2})) {
+      constexpr Cost mulby2 = selector_cost(Instr::fpumulby2), divby2 = selector_cost(Instr::fpudivby2);
+      ws.charge(a.push + (op == BinOp::mul ? mulby2 : divby2));
+      return Fp<F>(ws, value, a.depth);
+    }
   }
   const bool fusable = op == BinOp::add || op == BinOp::mul;
-  const Instr fused = op == BinOp::add ? FpTraits<F>::load_add : FpTraits<F>::load_mul;
+  const Cost fused = Cost::of(op == BinOp::add ? FpTraits<F>::load_add : FpTraits<F>::load_mul);
   if (fusable && addressable(b)) {
-    push(ws, a);
-    address(ws, b);
-    ws.op(fused);
+    ws.charge(a.push + b.address + fused);
     return Fp<F>(ws, value, std::max<std::uint8_t>(a.depth, 2));
   }
   if (fusable && addressable(a)) {
-    push(ws, b);  // on the stack already, or 0.0 (fpldzero); + and * commute
-    address(ws, a);
-    ws.op(fused);
+    // b is on the stack already, or 0.0 (fpldzero); + and * commute
+    ws.charge(b.push + a.address + fused);
     return Fp<F>(ws, value, std::max<std::uint8_t>(b.depth, 2));
   }
   // Both operands on the stack. Evaluate the deeper one first.
   const int a_first = std::max<int>(a.depth, b.depth + 1);
   const int b_first = std::max<int>(b.depth, a.depth + 1);
   int depth = a_first;
+  Cost cost = a.push + b.push;
   if (a_first > 3 && b_first < a_first) {
     depth = b_first;
-    if (!fusable) ws.op(Instr::fprev);
+    if (!fusable) cost += Cost::of(Instr::fprev);
   }
   if (depth > 3) {
     // Spill the right operand to a workspace temporary and reload it onto the left (occ21
     // tfpexp: "right; ldlp temp; fpstnl; left; ldlp temp; fpldnlop"): + and * reload with the
     // fused instruction, - and / with fpldnl and the plain op.
-    ws.op(Instr::ldlp, ws.size_words());
-    ws.op(FpTraits<F>::store);
-    ws.op(Instr::ldlp, ws.size_words());
+    const Cost temp = Cost::of(Instr::ldlp, ws.size_words());
+    cost += temp + Cost::of(FpTraits<F>::store) + temp;
     if (fusable) {
-      ws.op(fused);
+      ws.charge(cost + fused);
       return Fp<F>(ws, value, 3);
     }
-    ws.op(FpTraits<F>::load);
+    cost += Cost::of(FpTraits<F>::load);
     depth = 3;
   }
-  push(ws, a);
-  push(ws, b);
   switch (op) {
-    case BinOp::add: ws.op(Instr::fpadd); break;
-    case BinOp::sub: ws.op(Instr::fpsub); break;
-    case BinOp::mul: ws.op(FpTraits<F>::mul); break;
-    case BinOp::div: ws.op(FpTraits<F>::div); break;
+    case BinOp::add: cost += Cost::of(Instr::fpadd); break;
+    case BinOp::sub: cost += Cost::of(Instr::fpsub); break;
+    case BinOp::mul: cost += Cost::of(FpTraits<F>::mul); break;
+    case BinOp::div: cost += Cost::of(FpTraits<F>::div); break;
   }
+  ws.charge(cost);
   return Fp<F>(ws, value, static_cast<std::uint8_t>(depth));
 }
 
@@ -309,9 +331,7 @@ Fp<detail::FloatOf<A>> operator-(const A& a) {
   using F = detail::FloatOf<A>;
   Workspace& ws = a.workspace();
   if (a.operand().kind == Operand<F>::Kind::constant) return Fp<F>::folded(ws, -a.value());
-  ws.op(FpTraits<F>::zero);
-  detail::push(ws, a.operand());
-  ws.op(Instr::fpsub);
+  ws.charge(Cost::of(FpTraits<F>::zero) + a.operand().push + Cost::of(Instr::fpsub));
   return Fp<F>(ws, -a.value(), static_cast<std::uint8_t>(std::max<int>(2, a.operand().depth + 1)));
 }
 
@@ -324,19 +344,19 @@ Real<F>& Real<F>::operator=(Fp<F> e) {
     assign_constant(*this, e.value());
     return *this;
   }
-  ws_->op(Instr::ldlp, slot_);
-  ws_->op(FpTraits<F>::store);
-  if (ws_->error_checks()) ws_->op(Instr::fpchkerr);
+  constexpr Cost store = Cost::of(FpTraits<F>::store), checked = store + Cost::of(Instr::fpchkerr);
+  ws_->charge(Cost::of(Instr::ldlp, slot_) + (ws_->error_checks() ? checked : store));
   value_ = e.value();
   return *this;
 }
 
 template <class F>
 Real<F>& Real<F>::operator=(const Real<F>& other) {
+  Cost cost{};
   for (std::uint16_t w = 0; w < FpTraits<F>::words; ++w) {
-    ws_->op(Instr::ldl, other.slot_ + w);
-    ws_->op(Instr::stl, slot_ + w);
+    cost += Cost::of(Instr::ldl, other.slot_ + w) + Cost::of(Instr::stl, slot_ + w);
   }
+  ws_->charge(cost);
   value_ = other.value_;
   return *this;
 }
@@ -373,9 +393,9 @@ template <detail::CostedValue A>
 Fp<detail::FloatOf<A>> abs(const A& a) {
   using F = detail::FloatOf<A>;
   Workspace& ws = a.workspace();
-  detail::push(ws, a.operand());
-  ws.fpu_selector(Instr::fpuabs);
-  return Fp<F>(ws, a.value() < 0 ? -a.value() : a.value(), a.operand().depth);
+  const Operand<F> o = a.operand();
+  ws.charge(o.push + selector_cost(Instr::fpuabs));
+  return Fp<F>(ws, o.value < 0 ? -o.value : o.value, o.depth);
 }
 
 // a > b, leaving the truth value in the integer A register for a following cj: fpgt.
@@ -383,9 +403,7 @@ template <detail::CostedValue A, detail::CostedValue B>
 bool greater(Workspace& ws, const A& a, const B& b) {
   const auto oa = a.operand();
   const auto ob = b.operand();
-  detail::push(ws, oa);
-  detail::push(ws, ob);
-  ws.op(Instr::fpgt);
+  ws.charge(oa.push + ob.push + Cost::of(Instr::fpgt));
   return oa.value > ob.value;
 }
 
@@ -394,9 +412,9 @@ template <detail::CostedValue A>
   requires std::is_same_v<detail::FloatOf<A>, float>
 Fp<double> to_real64(const A& a) {
   Workspace& ws = a.workspace();
-  detail::push(ws, a.operand());
-  ws.fpu_selector(Instr::fpur32tor64);
-  return Fp<double>(ws, static_cast<double>(a.value()), a.operand().depth);
+  const Operand<float> o = a.operand();
+  ws.charge(o.push + selector_cost(Instr::fpur32tor64));
+  return Fp<double>(ws, static_cast<double>(o.value), o.depth);
 }
 
 // REAL32 ROUND x for a REAL64 x: fpur64tor32.
@@ -410,17 +428,15 @@ inline Fp<float> round_to_real32(Fp<double> e) {
 template <class F>
 void round_to_int32(Fp<F> e, Int32& n) {
   Workspace& ws = e.workspace();
-  ws.op(Instr::fprtoi32);
-  ws.op(Instr::ldlp, n.slot());
-  ws.op(Instr::fpstnli32);
+  ws.charge(Cost::of(Instr::fprtoi32) + Cost::of(Instr::ldlp, n.slot()) + Cost::of(Instr::fpstnli32));
   n.set(static_cast<std::int32_t>(std::nearbyint(e.value())));
 }
 
 // REAL64 ROUND n / REAL32 ROUND n for an INT32 variable: ldlp n; fpi32tor64 (or tor32).
 template <class F>
 Fp<F> round_from_int32(Workspace& ws, const Int32& n) {
-  ws.op(Instr::ldlp, n.slot());
-  ws.op(std::is_same_v<F, double> ? Instr::fpi32tor64 : Instr::fpi32tor32);
+  ws.charge(Cost::of(Instr::ldlp, n.slot()) +
+            Cost::of(std::is_same_v<F, double> ? Instr::fpi32tor64 : Instr::fpi32tor32));
   return Fp<F>(ws, static_cast<F>(n.value()), 1);
 }
 
@@ -435,8 +451,7 @@ Fp<F> divide_by_2(Fp<F> e) {
 template <detail::CostedValue A>
 bool not_finite(const A& a) {
   Workspace& ws = a.workspace();
-  detail::push(ws, a.operand());
-  ws.op(Instr::fpnotfinite);
+  ws.charge(a.operand().push + Cost::of(Instr::fpnotfinite));
   return !std::isfinite(a.value());
 }
 
@@ -446,14 +461,11 @@ template <class F>
 void assign_constant(Real<F>& x, F value) {
   Workspace& ws = x.workspace();
   if constexpr (std::is_same_v<F, float>) {
-    ws.op(Instr::ldc, std::bit_cast<std::int32_t>(value));
-    ws.op(Instr::stl, x.slot());
+    ws.charge(Cost::of(Instr::ldc, std::bit_cast<std::int32_t>(value)) + Cost::of(Instr::stl, x.slot()));
   } else {
     const auto bits = std::bit_cast<std::uint64_t>(value);
-    ws.op(Instr::ldc, static_cast<std::int32_t>(bits & 0xffffffffu));
-    ws.op(Instr::stl, x.slot());
-    ws.op(Instr::ldc, static_cast<std::int32_t>(bits >> 32));
-    ws.op(Instr::stl, x.slot() + 1);
+    ws.charge(Cost::of(Instr::ldc, static_cast<std::int32_t>(bits & 0xffffffffu)) + Cost::of(Instr::stl, x.slot()) +
+              Cost::of(Instr::ldc, static_cast<std::int32_t>(bits >> 32)) + Cost::of(Instr::stl, x.slot() + 1));
   }
   x.preset(value);
 }

@@ -15,30 +15,70 @@ struct CompileOptions {
   bool error_checks = true;  // occam's default error mode: fpchkerr after each FP assignment
 };
 
+// What a sequence of instructions costs: its on-chip cycles, and the code bytes (prefixes
+// included) and data words that the external-memory rule prices. Packed in one word, so that
+// adding up a sequence is one addition and a sequence known at compile time is one constant:
+// cycles in bits 0-31, code bytes in bits 32-47, data words in bits 48-63. A charged sequence
+// is a statement or a library routine's few lines, far below each field's limit.
+class Cost {
+ public:
+  constexpr Cost() = default;
+  // One instruction; `operand` decides its pfix/nfix bytes (one cycle and one code byte each).
+  static constexpr Cost of(Instr i, std::int64_t operand = 0) {
+    const InstrInfo& in = info(i);
+    const auto prefixes = static_cast<std::uint64_t>(prefix_bytes(operand));
+    return Cost(in.cycles + prefixes, in.code_bytes + prefixes, in.data_words);
+  }
+  // Cycles that are neither code nor data (the operand-dependent part of prod, shl, ...).
+  static constexpr Cost cycles_only(std::uint64_t cycles) { return Cost(cycles, 0, 0); }
+
+  constexpr std::uint64_t cycles() const { return bits_ & 0xFFFF'FFFFu; }
+  constexpr std::uint32_t code_bytes() const { return static_cast<std::uint32_t>((bits_ >> 32) & 0xFFFFu); }
+  constexpr std::uint32_t data_words() const { return static_cast<std::uint32_t>(bits_ >> 48); }
+
+  friend constexpr Cost operator+(Cost a, Cost b) { return Cost(Packed{a.bits_ + b.bits_}); }
+  constexpr Cost& operator+=(Cost b) {
+    bits_ += b.bits_;
+    return *this;
+  }
+  friend constexpr bool operator==(Cost a, Cost b) = default;
+
+ private:
+  struct Packed {
+    std::uint64_t bits;
+  };
+  constexpr explicit Cost(Packed p) : bits_(p.bits) {}
+  constexpr Cost(std::uint64_t cycles, std::uint64_t code_bytes, std::uint64_t data_words)
+      : bits_(cycles | code_bytes << 32 | data_words << 48) {}
+  std::uint64_t bits_ = 0;
+};
+
+// ldc n; fpentry; op: a selector-sequence FPU op (t800-timing.md §1).
+constexpr Cost selector_cost(Instr i) {
+  return Cost::of(Instr::ldc, selector_code(i)) + Cost::of(Instr::fpentry) + Cost::of(i);
+}
+
 class Workspace {
  public:
   Workspace(occam::Process& p, MemoryConfig memory, CompileOptions options = {})
       : process_(&p), memory_(memory), options_(options) {}
 
-  // Charge one instruction; `operand` decides its pfix/nfix bytes (one cycle each).
-  [[gnu::always_inline]] void op(Instr i, std::int64_t operand = 0) {
-    const InstrInfo& in = info(i);
-    const int prefixes = prefix_bytes(operand);
-    std::uint64_t cycles = in.cycles + static_cast<unsigned>(prefixes);
-    if (memory_.external) cycles += external_cost(in, prefixes);
+  // Charge an instruction sequence. Charging a sequence at once is the same as charging its
+  // instructions one by one: the external-memory fetch count carries its remainder across
+  // charges, so it is the floor of all code bytes so far over 4 either way.
+  [[gnu::always_inline]] void charge(Cost c) {
+    std::uint64_t cycles = c.cycles();
+    if (memory_.external) [[unlikely]] cycles += external_cost(c);
     process_->charge(cycles);
   }
+  // Charge one instruction; `operand` decides its pfix/nfix bytes (one cycle each).
+  [[gnu::always_inline]] void op(Instr i, std::int64_t operand = 0) { charge(Cost::of(i, operand)); }
   // An instruction whose time grows with its operand (prod b+4, shl n+2, ...): base + extra.
   void op_plus(Instr i, std::uint32_t extra, std::int64_t operand = 0) {
-    op(i, operand);
-    process_->charge(extra);
+    charge(Cost::of(i, operand) + Cost::cycles_only(extra));
   }
   // Selector-sequence FPU op: ldc n; fpentry (t800-timing.md §1).
-  void fpu_selector(Instr i) {
-    op(Instr::ldc, selector_code(i));
-    op(Instr::fpentry);
-    op(i);
-  }
+  void fpu_selector(Instr i) { charge(selector_cost(i)); }
   // cj: taken when the condition is false (the IF branch is skipped).
   void cj(bool taken) { op(taken ? Instr::cj_taken : Instr::cj_not_taken); }
 
@@ -58,12 +98,12 @@ class Workspace {
  private:
   // External memory (t800-timing.md §3, modelling suggestion L): each data word and each
   // 4-byte instruction fetch costs the external cycle minus the on-chip cycle.
-  std::uint64_t external_cost(const InstrInfo& in, int prefixes) {
+  std::uint64_t external_cost(Cost c) {
     const std::uint32_t extra = memory_.extra_cycles_per_word();
-    fetch_bytes_ += in.code_bytes + static_cast<unsigned>(prefixes);
+    fetch_bytes_ += c.code_bytes();
     const std::uint64_t fetches = fetch_bytes_ / 4;
     fetch_bytes_ %= 4;
-    return (in.data_words + fetches) * extra;
+    return (c.data_words() + fetches) * extra;
   }
 
   occam::Process* process_;

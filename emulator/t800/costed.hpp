@@ -291,7 +291,7 @@ template <class T>
 using FloatOf = typename IsCosted<std::remove_cvref_t<T>>::type;
 
 template <class A, class B>
-Workspace& workspace_of(const A& a, const B& b) {
+[[gnu::always_inline]] inline Workspace& workspace_of(const A& a, const B& b) {
   if constexpr (requires { a.workspace(); }) return a.workspace();
   else return b.workspace();
 }
@@ -302,7 +302,7 @@ Workspace& workspace_of(const A& a, const B& b) {
 #define T800EMU_COSTED_OPERATOR(sym, kind)                                                    \
   template <detail::CostedValue A, detail::CostedValue B>                                     \
     requires std::is_same_v<detail::FloatOf<A>, detail::FloatOf<B>>                           \
-  Fp<detail::FloatOf<A>> operator sym(const A& a, const B& b) {                               \
+  [[gnu::always_inline]] inline Fp<detail::FloatOf<A>> operator sym(const A& a, const B& b) {  \
     return detail::binary(detail::workspace_of(a, b), a.operand(), b.operand(), BinOp::kind); \
   }
 T800EMU_COSTED_OPERATOR(+, add)
@@ -339,7 +339,7 @@ template <class F>
 void assign_constant(Real<F>& x, F value);
 
 template <class F>
-Real<F>& Real<F>::operator=(Fp<F> e) {
+[[gnu::always_inline]] inline Real<F>& Real<F>::operator=(Fp<F> e) {
   if (e.is_folded()) {
     assign_constant(*this, e.value());
     return *this;

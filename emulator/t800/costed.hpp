@@ -98,7 +98,7 @@ class Real {
  public:
   Real(Workspace& ws, F initial = F{})
       : ws_(&ws), slot_(ws.allocate(FpTraits<F>::words)), value_(initial),
-        kind_(Operand<F>::Kind::local) {
+        kind_(Operand<F>::Kind::local), store_(store_cost(ws, slot_)) {
     const Operand<F> o = detail::local_operand(value_, slot_);
     address_ = o.address;
     push_ = o.push;
@@ -139,12 +139,17 @@ class Real {
 
  private:
   Real(Workspace& ws, F v, std::uint16_t slot, typename Operand<F>::Kind kind)
-      : ws_(&ws), slot_(slot), value_(v), kind_(kind) {}
+      : ws_(&ws), slot_(slot), value_(v), kind_(kind), store_(store_cost(ws, slot)) {}
+  // x := e: ldlp x; fpstnl, and fpchkerr in the default error mode.
+  static Cost store_cost(const Workspace& ws, std::uint16_t slot) {
+    const Cost store = Cost::of(Instr::ldlp, slot) + Cost::of(FpTraits<F>::store);
+    return ws.error_checks() ? store + Cost::of(Instr::fpchkerr) : store;
+  }
   Workspace* ws_;
   std::uint16_t slot_;
   F value_;
   typename Operand<F>::Kind kind_;
-  Cost address_, push_;
+  Cost address_, push_, store_;
 };
 
 // A compile-time constant (occam VAL): folded by the compiler, loaded from the constant table.
@@ -344,8 +349,7 @@ template <class F>
     assign_constant(*this, e.value());
     return *this;
   }
-  constexpr Cost store = Cost::of(FpTraits<F>::store), checked = store + Cost::of(Instr::fpchkerr);
-  ws_->charge(Cost::of(Instr::ldlp, slot_) + (ws_->error_checks() ? checked : store));
+  ws_->charge(store_);
   value_ = e.value();
   return *this;
 }

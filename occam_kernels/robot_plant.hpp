@@ -10,12 +10,22 @@ namespace t800emu::kernels {
 
 // tau = H(q) qdd + C(q, qd) qd + g(q) for the 2-DOF arm of §2.4, evaluated directly from the
 // Lagrangian (an independent derivation from the controller's expression-by-expression code).
-struct ArmDynamics {
-  RobotParameters p;
+class ArmDynamics {
+ public:
+  explicit ArmDynamics(const RobotParameters& p);
   std::array<double, 2> torque(std::array<double, 2> q, std::array<double, 2> qd,
                                std::array<double, 2> qdd) const;
   std::array<double, 2> acceleration(std::array<double, 2> q, std::array<double, 2> qd,
                                      std::array<double, 2> tau) const;
+
+ private:
+  struct Terms {
+    double h11, h12, h22, bias1, bias2;
+  };
+  Terms terms(std::array<double, 2> q, std::array<double, 2> qd) const;
+  // The parts of H and g(q) that depend on the parameters only, computed once (the plant
+  // evaluates the dynamics four times a period).
+  double a_, b_, two_b_, h22_, gravity1_, gravity2_;
 };
 
 // q_d(t) = centre + amplitude sin(2 pi f t), per joint, with its derivatives.

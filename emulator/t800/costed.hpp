@@ -318,12 +318,12 @@ T800EMU_COSTED_OPERATOR(/, div)
 
 // Loads a value onto the FPU stack (what a RESULT or a function argument evaluation does).
 template <class F>
-Fp<F> load(const Real<F>& r) {
+[[gnu::always_inline]] inline Fp<F> load(const Real<F>& r) {
   detail::push(r.workspace(), r.operand());
   return Fp<F>(r.workspace(), r.value(), 1);
 }
 template <class F>
-Fp<F> load(Workspace& ws, Const<F> c) {
+[[gnu::always_inline]] inline Fp<F> load(Workspace& ws, Const<F> c) {
   detail::push(ws, c.operand());
   return Fp<F>(ws, c.value(), 1);
 }
@@ -332,7 +332,7 @@ Fp<F> load(Fp<F> e) { return e; }
 
 // Unary minus: the T800 has no negate; the compiler subtracts from zero.
 template <detail::CostedValue A>
-Fp<detail::FloatOf<A>> operator-(const A& a) {
+[[gnu::always_inline]] inline Fp<detail::FloatOf<A>> operator-(const A& a) {
   using F = detail::FloatOf<A>;
   Workspace& ws = a.workspace();
   if (a.operand().kind == Operand<F>::Kind::constant) return Fp<F>::folded(ws, -a.value());
@@ -394,7 +394,7 @@ class Int32 {
 
 // ABS (x): fpuabs, a selector-sequence op.
 template <detail::CostedValue A>
-Fp<detail::FloatOf<A>> abs(const A& a) {
+[[gnu::always_inline]] inline Fp<detail::FloatOf<A>> abs(const A& a) {
   using F = detail::FloatOf<A>;
   Workspace& ws = a.workspace();
   const Operand<F> o = a.operand();
@@ -404,7 +404,7 @@ Fp<detail::FloatOf<A>> abs(const A& a) {
 
 // a > b, leaving the truth value in the integer A register for a following cj: fpgt.
 template <detail::CostedValue A, detail::CostedValue B>
-bool greater(Workspace& ws, const A& a, const B& b) {
+[[gnu::always_inline]] inline bool greater(Workspace& ws, const A& a, const B& b) {
   const auto oa = a.operand();
   const auto ob = b.operand();
   ws.charge(oa.push + ob.push + Cost::of(Instr::fpgt));
@@ -414,7 +414,7 @@ bool greater(Workspace& ws, const A& a, const B& b) {
 // REAL64 x for a REAL32 x: fpur32tor64 (exact).
 template <detail::CostedValue A>
   requires std::is_same_v<detail::FloatOf<A>, float>
-Fp<double> to_real64(const A& a) {
+[[gnu::always_inline]] inline Fp<double> to_real64(const A& a) {
   Workspace& ws = a.workspace();
   const Operand<float> o = a.operand();
   ws.charge(o.push + selector_cost(Instr::fpur32tor64));
@@ -422,7 +422,7 @@ Fp<double> to_real64(const A& a) {
 }
 
 // REAL32 ROUND x for a REAL64 x: fpur64tor32.
-inline Fp<float> round_to_real32(Fp<double> e) {
+[[gnu::always_inline]] inline Fp<float> round_to_real32(Fp<double> e) {
   Workspace& ws = e.workspace();
   ws.fpu_selector(Instr::fpur64tor32);
   return Fp<float>(ws, static_cast<float>(e.value()), e.depth());
@@ -430,7 +430,7 @@ inline Fp<float> round_to_real32(Fp<double> e) {
 
 // N := INT32 ROUND x: fprtoi32 (round to nearest, check range), then ldlp N; fpstnli32.
 template <class F>
-void round_to_int32(Fp<F> e, Int32& n) {
+[[gnu::always_inline]] inline void round_to_int32(Fp<F> e, Int32& n) {
   Workspace& ws = e.workspace();
   ws.charge(Cost::of(Instr::fprtoi32) + Cost::of(Instr::ldlp, n.slot()) + Cost::of(Instr::fpstnli32));
   n.set(static_cast<std::int32_t>(std::nearbyint(e.value())));
@@ -438,7 +438,7 @@ void round_to_int32(Fp<F> e, Int32& n) {
 
 // REAL64 ROUND n / REAL32 ROUND n for an INT32 variable: ldlp n; fpi32tor64 (or tor32).
 template <class F>
-Fp<F> round_from_int32(Workspace& ws, const Int32& n) {
+[[gnu::always_inline]] inline Fp<F> round_from_int32(Workspace& ws, const Int32& n) {
   ws.charge(Cost::of(Instr::ldlp, n.slot()) +
             Cost::of(std::is_same_v<F, double> ? Instr::fpi32tor64 : Instr::fpi32tor32));
   return Fp<F>(ws, static_cast<F>(n.value()), 1);
@@ -446,14 +446,14 @@ Fp<F> round_from_int32(Workspace& ws, const Int32& n) {
 
 // DDIVBY2 x: fpudivby2.
 template <class F>
-Fp<F> divide_by_2(Fp<F> e) {
+[[gnu::always_inline]] inline Fp<F> divide_by_2(Fp<F> e) {
   e.workspace().fpu_selector(Instr::fpudivby2);
   return Fp<F>(e.workspace(), e.value() / 2, e.depth());
 }
 
 // NOTFINITE (x): fpnotfinite; ISNAN (x): fpnan.
 template <detail::CostedValue A>
-bool not_finite(const A& a) {
+[[gnu::always_inline]] inline bool not_finite(const A& a) {
   Workspace& ws = a.workspace();
   ws.charge(a.operand().push + Cost::of(Instr::fpnotfinite));
   return !std::isfinite(a.value());

@@ -74,13 +74,13 @@ class Workspace {
   // Charge one instruction; `operand` decides its pfix/nfix bytes (one cycle each).
   [[gnu::always_inline]] void op(Instr i, std::int64_t operand = 0) { charge(Cost::of(i, operand)); }
   // An instruction whose time grows with its operand (prod b+4, shl n+2, ...): base + extra.
-  void op_plus(Instr i, std::uint32_t extra, std::int64_t operand = 0) {
+  [[gnu::always_inline]] void op_plus(Instr i, std::uint32_t extra, std::int64_t operand = 0) {
     charge(Cost::of(i, operand) + Cost::cycles_only(extra));
   }
   // Selector-sequence FPU op: ldc n; fpentry (t800-timing.md §1).
-  void fpu_selector(Instr i) { charge(selector_cost(i)); }
+  [[gnu::always_inline]] void fpu_selector(Instr i) { charge(selector_cost(i)); }
   // cj: taken when the condition is false (the IF branch is skipped).
-  void cj(bool taken) { op(taken ? Instr::cj_taken : Instr::cj_not_taken); }
+  [[gnu::always_inline]] void cj(bool taken) { op(taken ? Instr::cj_taken : Instr::cj_not_taken); }
 
   // Workspace slots in words, allocated in declaration order from offset 0.
   std::uint16_t allocate(std::uint16_t words) {

@@ -4,7 +4,6 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "emulator/link/link_numbers.hpp"
 #include "emulator/t800/cost_table.hpp"
 
 namespace t800emu::link {
@@ -25,7 +24,8 @@ const char* to_string(PacketEvent::Kind k) {
 
 namespace {
 std::int64_t bit_ps_for(int mbit_per_s) {
-  if (std::find(kSpeedsMbitPerS.begin(), kSpeedsMbitPerS.end(), mbit_per_s) == kSpeedsMbitPerS.end()) {
+  const auto& speeds = t8::link_speeds_mbit_per_s;
+  if (std::find(speeds.begin(), speeds.end(), mbit_per_s) == speeds.end()) {
     throw std::invalid_argument("link speed " + std::to_string(mbit_per_s) +
                                 " Mbit/s: a T800 link runs at 5, 10 or 20 Mbit/s");
   }
@@ -35,7 +35,7 @@ std::int64_t bit_ps_for(int mbit_per_s) {
 
 // --- Link --------------------------------------------------------------------------------------
 
-Link::Link(sim::Kernel& kernel, std::string name, int mbit_per_s)
+Link::Link(sim::Kernel& kernel, std::string name, int mbit_per_s, bool detailed)
     : kernel_(kernel),
       name_(std::move(name)),
       mbit_per_s_(mbit_per_s),
@@ -44,7 +44,8 @@ Link::Link(sim::Kernel& kernel, std::string name, int mbit_per_s)
       data_time_(sim::Duration::ps(bit_ps_ * t8::link_data_bits)),
       ack_time_(sim::Duration::ps(bit_ps_ * t8::link_ack_bits)),
       ack_delay_(sim::Duration::ps(bit_ps_ * t8::link_ack_delay_half_bits / 2)),
-      byte_gap_(sim::Duration::ps(bit_ps_ * t8::link_byte_gap_half_bits / 2)),
+      turnaround_(sim::Duration::ps(bit_ps_ * t8::link_ack_to_data_half_bits / 2)),
+      detailed_(detailed),
       directions_{Direction{*this, Side::a}, Direction{*this, Side::b}} {}
 
 Link::~Link() = default;
@@ -63,12 +64,164 @@ void Link::connect_input(Side from, occam::ChannelBase& c) {
   receivers_[index(from)].channel = &c;
 }
 
-std::uint64_t Link::bytes(Side from) const { return wires_[index(from)].bytes; }
+std::uint64_t Link::bytes(Side from) const {
+  const std::uint64_t in_run = run_.active && run_.from == from ? run_data_ended() : 0;
+  return wires_[index(from)].bytes + in_run;
+}
+
 std::uint64_t Link::messages(Side from) const { return senders_[index(from)].message; }
-sim::Duration Link::busy(Side from) const { return wires_[index(from)].busy_time; }
+
+sim::Duration Link::busy(Side from) const {
+  sim::Duration d = wires_[index(from)].busy_time;
+  if (run_.active) {
+    if (run_.from == from) d += data_time_ * static_cast<std::int64_t>(run_data_ended());
+    else d += ack_time_ * static_cast<std::int64_t>(run_acks_ended());
+  }
+  return d;
+}
+
+void Link::enable_trace(bool on) {
+  materialize();  // a run's edges are recorded as the flag was when they happened
+  tracing_ = on;
+}
+
+const std::vector<PacketEvent>& Link::trace() const {
+  if (!run_.active || !tracing_) return trace_;
+  trace_view_ = trace_;
+  run_edges(trace_view_);
+  return trace_view_;
+}
+
+void Link::clear_trace() {
+  materialize();
+  trace_.clear();
+}
+
+void Link::set_detailed(bool on) {
+  materialize();
+  detailed_ = on;
+}
 
 void Link::record(Side from, PacketEvent::Kind kind, std::uint32_t byte, std::uint64_t message) {
-  if (tracing_) trace_.push_back(PacketEvent{kernel_.now(), from, kind, byte, message});
+  if (tracing_) trace_.push_back(PacketEvent{now(), from, kind, byte, message});
+}
+
+// --- the fast path: runs of undisturbed bytes --------------------------------------------------
+
+void Link::schedule(sim::Time t, sim::Kernel::Callback fn, std::uint64_t arg, sim::Guard g) {
+  if (run_.active) {
+    pending_.push_back(Pending{t, pending_seq_++, fn, arg, g});
+    return;
+  }
+  ++kernel_events_;
+  kernel_.call_at(t, fn, this, arg, g);
+}
+
+// Called when from's byte s.next - 1 has just started. If the receiver is inputting and will
+// acknowledge the next `length` bytes, and the opposite wire has nothing to carry but those
+// acks (its sender idle, its receiver's buffer empty), each byte's ack starts at its ack point
+// and the next byte follows step later, until the last: only an output started by the other
+// side can change that (an input there finds nothing to acknowledge).
+bool Link::try_start_run(Side from) {
+  if (detailed_ || run_.active || replaying_) return false;
+  const std::size_t i = index(from), o = index(other(from));
+  const Sender& s = senders_[i];
+  const Receiver& r = receivers_[i];
+  const Wire& back = wires_[o];
+  if (r.process == nullptr || wires_[i].ack_waiting) return false;
+  if (back.busy || back.ack_waiting || back.data_waiting || back.arbitration_due) return false;
+  if (senders_[o].process != nullptr || receivers_[o].slot != Receiver::Slot::empty) return false;
+  const std::uint32_t first = s.next - 1;
+  const std::uint32_t length = std::min(s.length - first, r.want - r.acked);
+  if (length < 2) return false;
+  run_.active = true;
+  run_.from = from;
+  run_.first = first;
+  run_.length = length;
+  run_.start = now();
+  // The next byte is ready turnaround_ after its ack starts, and its wire is free data_time_
+  // after the data start (the ack, ack_time_ <= turnaround_, has ended by then).
+  run_.step = std::max(ack_delay_ + turnaround_, data_time_);
+  ++run_.epoch;
+  ++kernel_events_;
+  kernel_.call_at(run_last_start(), &on_run_end, this, 0, sim::Guard{&run_.epoch, run_.epoch});
+  return true;
+}
+
+// Runs the run's events up to now, in kernel order, with the detailed handlers (they schedule
+// into pending_ while the run is active), then gives the rest to the kernel. Link events at one
+// instant are order-independent (kick), so replaying those at now before the caller acts gives
+// the detailed model's state.
+void Link::materialize() {
+  if (!run_.active) return;
+  const sim::Time t = kernel_.now();
+  ++run_.epoch;
+  replaying_ = true;
+  for (;;) {
+    auto next = pending_.end();
+    for (auto it = pending_.begin(); it != pending_.end(); ++it) {
+      if (it->at > t) continue;
+      if (next == pending_.end() || it->at < next->at || (it->at == next->at && it->seq < next->seq)) next = it;
+    }
+    if (next == pending_.end()) break;
+    const Pending e = *next;
+    pending_.erase(next);
+    if (!e.guard.live()) continue;
+    replay_now_ = e.at;
+    e.fn(this, e.arg);
+  }
+  replaying_ = false;
+  run_.active = false;
+  std::sort(pending_.begin(), pending_.end(), [](const Pending& x, const Pending& y) { return x.seq < y.seq; });
+  for (const Pending& e : pending_) {
+    ++kernel_events_;
+    kernel_.call_at(e.at, e.fn, this, e.arg, e.guard);
+  }
+  pending_.clear();
+}
+
+void Link::on_run_end(void* self, std::uint64_t) { static_cast<Link*>(self)->materialize(); }
+
+// Byte first + k starts at start + k step; its ack runs from ack_delay_ after that for
+// ack_time_, its data packet for data_time_. The first byte's start is already in trace_; the
+// last byte's other edges come after the run.
+void Link::run_edges(std::vector<PacketEvent>& out) const {
+  const sim::Time t = kernel_.now();
+  const std::uint64_t message = senders_[index(run_.from)].message;
+  const std::size_t from = out.size();
+  for (std::uint32_t k = 0; k < run_.length; ++k) {
+    const sim::Time ds = run_.start + run_.step * k;
+    if (ds > t) break;
+    const std::uint32_t byte = run_.first + k;
+    if (k > 0) out.push_back(PacketEvent{ds, run_.from, PacketEvent::Kind::data_start, byte, message});
+    if (k + 1 == run_.length) break;
+    const PacketEvent rest[] = {
+        {ds + ack_delay_, run_.from, PacketEvent::Kind::ack_start, byte, message},
+        {ds + ack_delay_ + ack_time_, run_.from, PacketEvent::Kind::ack_end, byte, message},
+        {ds + data_time_, run_.from, PacketEvent::Kind::data_end, byte, message},
+    };
+    for (const PacketEvent& e : rest) {
+      if (e.at <= t) out.push_back(e);
+    }
+  }
+  std::stable_sort(out.begin() + static_cast<std::ptrdiff_t>(from), out.end(),
+                   [](const PacketEvent& x, const PacketEvent& y) { return x.at < y.at; });
+}
+
+namespace {
+// How many of n edges at first, first + step, ... have happened by t.
+std::uint64_t edges_by(sim::Time t, sim::Time first, sim::Duration step, std::uint64_t n) {
+  if (t < first) return 0;
+  return std::min<std::uint64_t>(n, static_cast<std::uint64_t>((t - first) / step) + 1);
+}
+}  // namespace
+
+std::uint64_t Link::run_data_ended() const {
+  return edges_by(kernel_.now(), run_.start + data_time_, run_.step, run_.length - 1);
+}
+
+std::uint64_t Link::run_acks_ended() const {
+  return edges_by(kernel_.now(), run_.start + ack_delay_ + ack_time_, run_.step, run_.length - 1);
 }
 
 // --- the transport (runs in the processes) -----------------------------------------------------
@@ -98,6 +251,7 @@ sim::Task Link::Direction::input(occam::Process& p, occam::ChannelBase& c, void*
 }
 
 void Link::start_output(Side from, occam::Process& p, occam::ChannelBase& c, const void* src, std::uint32_t bytes) {
+  materialize();  // the other side's data and acks now share the wires with the run's
   Sender& s = senders_[index(from)];
   if (s.process != nullptr) {
     throw std::logic_error("two processes output on link " + name_ + " from side " + to_string(from));
@@ -136,13 +290,14 @@ bool Link::start_input(Side from, occam::Process& p, occam::ChannelBase& c, void
 
 // --- the link engines (run from kernel events) -------------------------------------------------
 
-// The next byte of from's message waits for from's wire, no earlier than the gap after the
-// previous data packet.
+// The next byte of from's message waits for from's wire, no earlier than the engine's
+// turnaround after the start of the last ack it received.
 void Link::post_data(Side from) {
   Wire& w = wires_[index(from)];
+  const Sender& s = senders_[index(from)];
   w.data_waiting = true;
-  w.data_ready = kernel_.now();
-  if (w.sent_data) w.data_ready = std::max(w.data_ready, w.last_data_end + byte_gap_);
+  w.data_ready = now();
+  if (s.had_ack) w.data_ready = std::max(w.data_ready, s.last_ack_start + turnaround_);
   kick(from);
 }
 
@@ -151,7 +306,7 @@ void Link::post_ack(Side from) {
   Wire& w = wires_[index(other(from))];
   if (w.ack_waiting) throw std::logic_error("link " + name_ + ": two acks waiting on one wire");
   w.ack_waiting = true;
-  w.ack_ready = kernel_.now();
+  w.ack_ready = now();
   w.ack_byte = r.byte;
   w.ack_message = r.message;
   kick(other(from));
@@ -189,18 +344,18 @@ void Link::kick(Side wire) {
   sim::Time t = sim::Time::max();
   if (w.ack_waiting) t = std::min(t, w.ack_ready);
   if (w.data_waiting) t = std::min(t, w.data_ready);
-  t = std::max(t, kernel_.now());
+  t = std::max(t, now());
   if (w.arbitration_due && w.arbitration_at <= t) return;
   w.arbitration_due = true;
   w.arbitration_at = t;
   ++w.arbitration_epoch;
-  kernel_.call_at(t, &on_arbitrate, this, index(wire), sim::Guard{&w.arbitration_epoch, w.arbitration_epoch});
+  schedule(t, &on_arbitrate, index(wire), sim::Guard{&w.arbitration_epoch, w.arbitration_epoch});
 }
 
 void Link::on_arbitrate(void* self, std::uint64_t wire) {
   Link& l = *static_cast<Link*>(self);
   Wire& w = l.wires_[wire];
-  const sim::Time now = l.kernel_.now();
+  const sim::Time now = l.now();
   w.arbitration_due = false;
   if (w.ack_waiting && w.ack_ready <= now) {
     l.start_ack(side(wire));
@@ -217,8 +372,6 @@ void Link::start_data(Side from) {
   Receiver& r = receivers_[index(from)];
   w.data_waiting = false;
   w.busy = true;
-  w.sent_data = true;
-  w.last_data_end = kernel_.now() + data_time_;
   // The engine reads the byte from the sender's memory as it sends it; the sender is
   // descheduled until its last ack, so the message stays put.
   const std::uint32_t byte = s.next++;
@@ -229,17 +382,21 @@ void Link::start_data(Side from) {
   r.byte = byte;
   r.message = s.message;
   record(from, PacketEvent::Kind::data_start, byte, s.message);
-  const sim::Time now = kernel_.now();
-  kernel_.call_at(now + ack_delay_, &on_data_identified, this, index(from));
-  kernel_.call_at(now + data_time_, &on_data_end, this, index(from));
+  try_start_run(from);  // if it starts, the byte's events below go to pending_
+  const sim::Time t = now();
+  schedule(t + ack_delay_, &on_data_identified, index(from));
+  schedule(t + data_time_, &on_data_end, index(from));
 }
 
 void Link::start_ack(Side wire) {
   Wire& w = wires_[index(wire)];
+  Sender& s = senders_[index(other(wire))];
   w.ack_waiting = false;
   w.busy = true;
+  s.had_ack = true;
+  s.last_ack_start = now();
   record(other(wire), PacketEvent::Kind::ack_start, w.ack_byte, w.ack_message);
-  kernel_.call_at(kernel_.now() + ack_time_, &on_ack_end, this, index(other(wire)));
+  schedule(now() + ack_time_, &on_ack_end, index(other(wire)));
 }
 
 void Link::on_data_identified(void* self, std::uint64_t from) {

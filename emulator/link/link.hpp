@@ -11,7 +11,9 @@
 //    inputting on the channel; otherwise the byte stays in the receiver's one-byte buffer and
 //    is acknowledged when the input instruction executes;
 //  - the sender sends the next byte once it has the ack of the previous one, its wire is free,
-//    and link_byte_gap_half_bits have passed since its previous data packet ended.
+//    and link_ack_to_data_half_bits have passed since the start of the last ack it received
+//    (the engine's turnaround, [UZ-661]). One way this is 11.5 bit times a byte; both ways an
+//    ack waits for the opposite data packet to end, so 11 + 6 = 17 bit times a byte.
 // The sending process is rescheduled when the ack of its last byte has arrived, the receiving
 // process when its last byte has fully arrived. The engines are DMA: the CPU pays only for the
 // in/out instruction.
@@ -20,15 +22,23 @@
 //  - when an ack and a data packet are both waiting for a wire that becomes free, the ack goes
 //    first (it is what lets the other side continue); packets that become ready at the same
 //    instant compete, whatever the order of their events;
-//  - the byte-to-byte gap applies between two data packets on a wire, not after an ack;
+//  - the turnaround applies to every data packet, counted from the last ack the sending engine
+//    received (for a message's first byte it never binds: the out instruction takes longer);
 //  - a byte that arrives with no input waiting marks the channel ready for ALT when it has fully
 //    arrived (it is then in the one-byte buffer);
 //  - the link is a byte stream: an input takes as many bytes as it asks for, whatever the sizes
 //    of the messages output; bytes are copied with memcpy (payloads are trivially copyable).
 //
-// One kernel event per packet end (and one for the ack decision), so every byte's departure and
-// arrival is known; trace() can record them. The Link must outlive the kernel run: pending
-// events point to it.
+// Two modes, same results. Detailed: one kernel event per packet end (and one for each ack
+// decision and packet start). Fast (the default): when a byte starts, the receiver is inputting
+// for at least one more byte and the opposite direction is wholly idle, nothing but the other
+// side starting an output can change the next bytes' times, so the link keeps the packet events
+// of those bytes in its own queue and schedules one kernel event, at the start of the run's last
+// byte. There, or when the other side starts an output, or when the mode changes, it replays its
+// queue up to that instant with the same handlers and hands what is left to the kernel, so the
+// detailed model continues from the same state. trace(), bytes() and busy() compute a run's
+// packet edges up to now on demand. The Link must outlive the kernel run: pending events point
+// to it.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -64,8 +74,8 @@ const char* to_string(PacketEvent::Kind k);
 
 class Link {
  public:
-  // mbit_per_s is 5, 10 or 20 (std::invalid_argument otherwise).
-  Link(sim::Kernel& kernel, std::string name, int mbit_per_s);
+  // mbit_per_s is 5, 10 or 20 (std::invalid_argument otherwise). detailed: see set_detailed.
+  Link(sim::Kernel& kernel, std::string name, int mbit_per_s, bool detailed = false);
   Link(const Link&) = delete;
   Link& operator=(const Link&) = delete;
   ~Link();
@@ -91,10 +101,19 @@ class Link {
   std::uint64_t messages(Side from) const;  // outputs completed (last ack received)
   sim::Duration busy(Side from) const;      // time the wire was occupied: its data + acks back
 
-  // Packet edges in time order, recorded while enabled (off by default).
-  void enable_trace(bool on = true) { tracing_ = on; }
-  const std::vector<PacketEvent>& trace() const { return trace_; }
-  void clear_trace() { trace_.clear(); }
+  // Packet edges in time order, recorded while enabled (off by default). The reference is
+  // valid until the next call of a non-const member or of trace().
+  void enable_trace(bool on = true);
+  const std::vector<PacketEvent>& trace() const;
+  void clear_trace();
+
+  // true: one kernel event per packet edge (the reference model); false: runs of bytes that
+  // nothing can disturb take one kernel event (same times, same packet events). Switching
+  // mid-run is allowed.
+  void set_detailed(bool on);
+  bool detailed() const { return detailed_; }
+  // Kernel events this link has scheduled so far (for measuring the fast path).
+  std::uint64_t kernel_events() const { return kernel_events_; }
 
  private:
   // The occam::Transport of one direction.
@@ -115,8 +134,6 @@ class Link {
   // direction) can be waiting for it, since a sender waits for each byte's ack.
   struct Wire {
     bool busy = false;
-    bool sent_data = false;
-    sim::Time last_data_end;  // of the data packet sent last (perhaps still on the wire)
     bool data_waiting = false;
     sim::Time data_ready;
     bool ack_waiting = false;
@@ -138,6 +155,8 @@ class Link {
     std::uint32_t length = 0;
     std::uint32_t next = 0;             // the next byte to send
     std::uint64_t message = 0;          // messages completed
+    bool had_ack = false;               // an ack of this direction has started
+    sim::Time last_ack_start;           // the start of the last one
   };
 
   // The receiving link engine of one direction and its one-byte buffer.
@@ -156,6 +175,28 @@ class Link {
     std::uint64_t message = 0;
   };
 
+  // A link event kept by the link while a run is in progress, ordered as the kernel would
+  // order it: (time, order of scheduling).
+  struct Pending {
+    sim::Time at;
+    std::uint64_t seq;
+    sim::Kernel::Callback fn;
+    std::uint64_t arg;
+    sim::Guard guard;
+  };
+
+  // A run: bytes first .. first + length - 1 of from's message, byte k starting at
+  // start + k * step, all but the last held in pending_ (the last is started by the run's kernel
+  // event at its start).
+  struct Run {
+    bool active = false;
+    Side from = Side::a;
+    std::uint32_t first = 0, length = 0;
+    sim::Time start;
+    sim::Duration step;
+    std::uint64_t epoch = 0;  // guards the run's kernel event
+  };
+
   static constexpr std::size_t index(Side s) { return s == Side::a ? 0 : 1; }
   static constexpr Side side(std::uint64_t i) { return i == 0 ? Side::a : Side::b; }
 
@@ -171,24 +212,44 @@ class Link {
   void start_ack(Side wire);
   void record(Side from, PacketEvent::Kind kind, std::uint32_t byte, std::uint64_t message);
 
+  sim::Time now() const { return replaying_ ? replay_now_ : kernel_.now(); }
+  void schedule(sim::Time t, sim::Kernel::Callback fn, std::uint64_t arg, sim::Guard g = {});
+  bool try_start_run(Side from);  // after start_data: hold the next bytes' events, if safe
+  void materialize();             // end the run at now, replaying its events up to now
+  sim::Time run_last_start() const { return run_.start + run_.step * (run_.length - 1); }
+  // The run's packet edges up to now that are not yet in trace_ / counted, computed.
+  void run_edges(std::vector<PacketEvent>& out) const;
+  std::uint64_t run_data_ended() const;
+  std::uint64_t run_acks_ended() const;
+
   static void on_arbitrate(void* self, std::uint64_t wire);
   static void on_data_identified(void* self, std::uint64_t from);
   static void on_data_end(void* self, std::uint64_t from);
   static void on_ack_end(void* self, std::uint64_t from);
+  static void on_run_end(void* self, std::uint64_t);
 
   sim::Kernel& kernel_;
   std::string name_;
   int mbit_per_s_;
   std::int64_t bit_ps_;
-  sim::Duration data_time_, ack_time_, ack_delay_, byte_gap_;
+  sim::Duration data_time_, ack_time_, ack_delay_, turnaround_;
+  bool detailed_;
 
   std::array<Direction, 2> directions_;
   std::array<Wire, 2> wires_;  // [index(s)]: driven by s
   std::array<Sender, 2> senders_;
   std::array<Receiver, 2> receivers_;  // [index(from)]: the receiver of from's messages
 
+  Run run_;
+  std::vector<Pending> pending_;  // the run's events, while it is active
+  std::uint64_t pending_seq_ = 0;
+  bool replaying_ = false;
+  sim::Time replay_now_;
+  std::uint64_t kernel_events_ = 0;
+
   bool tracing_ = false;
   std::vector<PacketEvent> trace_;
+  mutable std::vector<PacketEvent> trace_view_;  // trace_ plus a run's edges, for trace()
 };
 
 }  // namespace t800emu::link

@@ -167,11 +167,14 @@ inline constexpr std::int64_t onchip_bytes = 4096;            // §0 [DZ-memloc]
 inline constexpr std::int64_t external_min_cycles = 3;        // §3: one word per 3 cycles [T805DS-feat]
 inline constexpr std::int64_t link_data_bits = 11;            // §6: start, 1, 8 data, stop [DZ-links]
 inline constexpr std::int64_t link_ack_bits = 2;              // §6 [DZ-links]
-// §6: a T8 answers a data start bit with an ack after ~5-6 bit times [UZ-661]; with an
-// overlapped ack the next byte follows at once, so a one-way stream is ~11.5 bit times a byte
-// at 20 Mbit/s (Table 8.1: 1740 KB/s). Expressed in half bit times to stay integral.
-inline constexpr std::int64_t link_ack_delay_half_bits = 11;  // 5.5 bit times after the start bit
-inline constexpr std::int64_t link_byte_gap_half_bits = 1;    // 0.5 bit between back-to-back bytes
+// §6: a T8 answers a data start bit with an ack after ~5-6 bit times, and sends its next data
+// byte ~5-6 bit periods after receiving an ack [UZ-661], read as from the ack's start bit. With
+// 5.5 and 6 a one-way stream is 11.5 bit times a byte (Table 8.1 @20: 1740 KB/s); both ways,
+// where an ack waits for the opposite wire's data packet, 11 + 6 = 17 bit times a byte per
+// direction (Table 8.1 @20: 2350 KB/s total). Half bit times keep the values integral.
+inline constexpr std::int64_t link_ack_delay_half_bits = 11;    // 5.5 bit times after the start bit
+inline constexpr std::int64_t link_ack_to_data_half_bits = 12;  // 6 bit times from an ack's start
+inline constexpr std::array<int, 3> link_speeds_mbit_per_s = {5, 10, 20};  // §6 [DZ-links] (T805 §8)
 }  // namespace facts
 
 inline constexpr std::array<Fact, 14> kFacts = {{
@@ -186,7 +189,7 @@ inline constexpr std::array<Fact, 14> kFacts = {{
     {"link data packet", facts::link_data_bits, "bit times", "§6 [DZ-links], [MAME-link]", 'H'},
     {"link acknowledge packet", facts::link_ack_bits, "bit times", "§6 [DZ-links], [MAME-link]", 'H'},
     {"ack sent after data start bit", facts::link_ack_delay_half_bits, "half bit times", "§6 [UZ-661] ~5-6 bit times", 'M'},
-    {"gap between back-to-back data bytes", facts::link_byte_gap_half_bits, "half bit times", "§6 derived from Table 8.1 (11.5 bit times/byte @20)", 'M'},
+    {"next data byte after an ack's start bit", facts::link_ack_to_data_half_bits, "half bit times", "§6 [UZ-661] ~5-6 bit periods; Table 8.1 @20 one way and both ways", 'M'},
     {"speed grades", 0, "MHz", "§0 [T400DS-p8]: 17.5 20 22.5 25 30 35", 'H'},
     {"link speeds", 0, "Mbit/s", "§6 [DZ-links]: 5 10 20", 'H'},
 }};

@@ -36,11 +36,12 @@ using t800::Clock;
 using t800::Processor;
 
 // Derivations below count in half bit times (h): data packet 22 h, ack 4 h, ack start 11 h
-// after the data start (so ack end 15 h), 1 h gap between data packets (so 23 h a byte).
+// after the data start (so ack end 15 h), next data no sooner than 12 h after the start of the
+// last ack received (so 11 + 12 = 23 h a byte one way).
 static_assert(t800::facts::link_data_bits == 11);
 static_assert(t800::facts::link_ack_bits == 2);
 static_assert(t800::facts::link_ack_delay_half_bits == 11);
-static_assert(t800::facts::link_byte_gap_half_bits == 1);
+static_assert(t800::facts::link_ack_to_data_half_bits == 12);
 
 inline Duration half_bits(const Link& l, std::int64_t n) { return Duration::ps(l.bit_time().ps() * n / 2); }
 

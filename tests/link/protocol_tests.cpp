@@ -3,6 +3,7 @@
 // bit times h (link_harness.hpp: data 22 h, ack 4 h, ack starts 11 h after the data start).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <type_traits>
@@ -98,11 +99,12 @@ TEST_CASE("a one-byte message: the sender resumes at the ack's end, 7.5 bit time
 
 TEST_CASE("an n-byte message streams at 11.5 bit times a byte when the receiver is waiting", "[link][protocol]") {
   const int mbit = GENERATE(5, 10, 20);
-  CAPTURE(mbit);
+  const bool detailed = GENERATE(false, true);
+  CAPTURE(mbit, detailed);
   constexpr std::uint32_t n = 16;
   sim::Kernel k;
   Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
-  Link l(k, "A.0-B.0", mbit);
+  Link l(k, "A.0-B.0", mbit, detailed);
   l.enable_trace();
   Channel<Bytes<n>> c("c");
   l.connect(Side::a, c);
@@ -114,8 +116,9 @@ TEST_CASE("an n-byte message streams at 11.5 bit times a byte when the receiver 
   REQUIRE(k.run() == sim::Kernel::Outcome::finished);
 
   // Byte 0 starts at t0 (the out cost). Byte k's ack starts at s_k + 11 h and ends at s_k + 15 h;
-  // the wire is free at s_k + 22 h and the gap ends at s_k + 23 h. The next byte needs both,
-  // so s_{k+1} = s_k + max(15, 23) h = s_k + 23 h: s_k = t0 + 23 k h. The sender resumes at the
+  // the wire is free at s_k + 22 h and the turnaround ends 12 h after the ack's start, at
+  // s_k + 23 h. The next byte needs all three: s_{k+1} = s_k + max(15, 22, 23) h = s_k + 23 h,
+  // s_k = t0 + 23 k h. The sender resumes at the
   // last ack's end, s_{n-1} + 15 h; the receiver at the last data end, s_{n-1} + 22 h.
   const Duration t0 = cost(a, Operation::output, n);
   REQUIRE(cost(b, Operation::input, n) <= t0 + half_bits(l, 11));
@@ -161,15 +164,16 @@ TEST_CASE("a typed message crosses the link byte for byte", "[link][protocol]") 
   CHECK(l.bytes(Side::a) == sizeof(Sample));
 }
 
-TEST_CASE("both directions at once: each wire interleaves its data with the other direction's acks, "
-          "13 bit times a byte",
+TEST_CASE("both directions at once: each ack waits for the opposite data packet, and the next byte "
+          "follows 6 bit times after the ack's start: 17 bit times a byte",
           "[link][protocol]") {
   const int mbit = GENERATE(5, 10, 20);
-  CAPTURE(mbit);
+  const bool detailed = GENERATE(false, true);
+  CAPTURE(mbit, detailed);
   constexpr std::uint32_t n = 8;
   sim::Kernel k;
   Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
-  Link l(k, "A.0-B.0", mbit);
+  Link l(k, "A.0-B.0", mbit, detailed);
   l.enable_trace();
   Channel<Bytes<n>> ab("ab"), ba("ba");
   l.connect(Side::a, ab);
@@ -187,10 +191,10 @@ TEST_CASE("both directions at once: each wire interleaves its data with the othe
   // Each CPU runs its in instruction, then its out: both data packets start at t0 = in + out
   // cost, on their own wires. Byte k of each direction: data [s_k, s_k + 22 h]; its ack is due
   // at s_k + 11 h but the opposite wire carries that side's own data until s_k + 22 h, so the
-  // ack runs [s_k + 22 h, s_k + 26 h]. At s_k + 26 h both senders have their ack and free wires
-  // (the gap ended at s_k + 23 h): s_{k+1} = s_k + 26 h, s_k = t0 + 26 k h. Each wire is never
-  // idle: 22 h data + 4 h ack a byte. Senders resume at s_{n-1} + 26 h, receivers at
-  // s_{n-1} + 22 h.
+  // ack runs [s_k + 22 h, s_k + 26 h]. The wires are free from s_k + 26 h, but each sender's
+  // turnaround ends 12 h after its ack's start: s_{k+1} = s_k + 34 h, s_k = t0 + 34 k h. Each
+  // wire carries 22 h data + 4 h ack a byte and idles 8 h. Senders resume at s_{n-1} + 26 h,
+  // receivers at s_{n-1} + 22 h.
   const Duration t0 = cost(a, Operation::input, n) + cost(a, Operation::output, n);
   const Time start = Time::at(t0);
   for (const Side from : {Side::a, Side::b}) {
@@ -203,7 +207,7 @@ TEST_CASE("both directions at once: each wire interleaves its data with the othe
     REQUIRE(ack_end.size() == n);
     for (std::uint32_t i = 0; i < n; ++i) {
       CAPTURE(i);
-      const Time s = start + half_bits(l, 26 * i);
+      const Time s = start + half_bits(l, 34 * i);
       CHECK(data_start[i] == s);
       CHECK(data_end[i] == s + half_bits(l, 22));
       CHECK(ack_start[i] == s + half_bits(l, 22));
@@ -212,24 +216,35 @@ TEST_CASE("both directions at once: each wire interleaves its data with the othe
     CHECK(l.busy(from) == half_bits(l, 26 * n));
     CHECK(l.bytes(from) == n);
   }
-  CHECK(a_sent == start + half_bits(l, 26 * n));
-  CHECK(b_sent == start + half_bits(l, 26 * n));
-  CHECK(a_received == start + half_bits(l, 26 * (n - 1) + 22));
-  CHECK(b_received == start + half_bits(l, 26 * (n - 1) + 22));
+  CHECK(a_sent == start + half_bits(l, 34 * (n - 1) + 26));
+  CHECK(b_sent == start + half_bits(l, 34 * (n - 1) + 26));
+  CHECK(a_received == start + half_bits(l, 34 * (n - 1) + 22));
+  CHECK(b_received == start + half_bits(l, 34 * (n - 1) + 22));
   CHECK(at_b == pattern<n>(1));
   CHECK(at_a == pattern<n>(2));
 }
 
-TEST_CASE("both directions, whatever their phase, settle to 13 bit times a byte each", "[link][protocol]") {
-  // B's output starts `offset` bit times after A's (1 cycle = 1 bit time at 20 Mbit/s), 0 to 11.
-  // Once both streams interleave, each wire is saturated: per byte, its own data (22 h) and the
-  // other direction's ack (4 h), so consecutive data starts are 26 h apart in both directions.
+TEST_CASE("both directions, whatever their phase, settle to 17 bit times a byte each, "
+          "two bytes per 34 bit times",
+          "[link][protocol]") {
+  // B's output starts `offset` bit times after A's (1 cycle = 1 bit time at 20 Mbit/s), 0 to 11,
+  // so B's byte 0 lags A's by d = 2 offset h. While the lag d of one direction's byte behind the
+  // other's (starting at s and s + d) is at most 8 h, both acks wait for the opposite data
+  // packets: the leader's ack starts at s + d + 22 h, the other's at s + 22 h, so the leader's
+  // next byte is at s + d + 34 h and the other's at s + 34 h (its wire is free by then, since
+  // the leader's ack ends at s + d + 26 h <= s + 34 h). The lag keeps its size and changes
+  // sides: each direction's periods alternate 34 h + d, 34 h - d, two bytes per 68 h.
+  // A larger lag does not last: with d in (8, 11] h the lagging byte's next start waits for the
+  // ack on its wire until s + d + 26 h, 8 h before the leader's; with d >= 12 h the leader's
+  // first ack goes at once and it streams a second byte at s + 23 h, whose ack waits for the
+  // lagging data; A is then a byte ahead, by 23 h - max(d, 15 h) <= 8 h from its third byte on.
   const int offset = GENERATE(range(0, 12));
-  CAPTURE(offset);
+  const bool detailed = GENERATE(false, true);
+  CAPTURE(offset, detailed);
   constexpr std::uint32_t n = 32;
   sim::Kernel k;
   Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
-  Link l(k, "A.0-B.0", 20);
+  Link l(k, "A.0-B.0", 20, detailed);
   l.enable_trace();
   Channel<Bytes<n>> ab("ab"), ba("ba");
   l.connect(Side::a, ab);
@@ -243,14 +258,18 @@ TEST_CASE("both directions, whatever their phase, settle to 13 bit times a byte 
     return output_once(p, ba, pattern<n>(2), t4, static_cast<std::uint64_t>(offset));
   });
   REQUIRE(k.run() == sim::Kernel::Outcome::finished);
-  for (const Side from : {Side::a, Side::b}) {
-    CAPTURE(link::to_string(from));
-    const auto starts = times(l, from, Kind::data_start);
-    REQUIRE(starts.size() == n);
-    for (std::uint32_t i = 8; i < n - 8; ++i) {
-      CAPTURE(i);
-      CHECK(starts[i + 1] - starts[i] == half_bits(l, 26));
-    }
+  const auto sa = times(l, Side::a, Kind::data_start);
+  const auto sb = times(l, Side::b, Kind::data_start);
+  REQUIRE(sa.size() == n);
+  REQUIRE(sb.size() == n);
+  for (std::uint32_t i = 4; i + 2 < n; ++i) {
+    CAPTURE(i);
+    CHECK(sa[i + 2] - sa[i] == half_bits(l, 68));
+    CHECK(sb[i + 2] - sb[i] == half_bits(l, 68));
+    // B's byte i against A's nearest byte (A is a byte ahead when d >= 12 h).
+    Duration lag = half_bits(l, 68);
+    for (const std::uint32_t j : {i - 1, i, i + 1}) lag = std::min(lag, sa[j] > sb[i] ? sa[j] - sb[i] : sb[i] - sa[j]);
+    CHECK(lag <= half_bits(l, 8));
   }
   CHECK(at_b == pattern<n>(1));
   CHECK(at_a == pattern<n>(2));
@@ -259,13 +278,14 @@ TEST_CASE("both directions, whatever their phase, settle to 13 bit times a byte 
 TEST_CASE("a late receiver: the byte waits in the one-byte buffer and is acknowledged when the input executes",
           "[link][protocol]") {
   const int mbit = GENERATE(5, 10, 20);
-  CAPTURE(mbit);
+  const bool detailed = GENERATE(false, true);
+  CAPTURE(mbit, detailed);
   // The receiver first computes for 400 cycles (20 us), long after the first byte has arrived
   // (t0 + 11 bit times <= 1.6 us + 2.2 us at 5 Mbit/s).
   constexpr std::uint64_t late = 400;
   sim::Kernel k;
   Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
-  Link l(k, "A.0-B.0", mbit);
+  Link l(k, "A.0-B.0", mbit, detailed);
   l.enable_trace();
 
   SECTION("a one-byte message") {
@@ -314,9 +334,10 @@ TEST_CASE("a late receiver: the byte waits in the one-byte buffer and is acknowl
     launch(a, "out", [&](Process& p) { return output_once(p, c, pattern<n>(), sent); });
     REQUIRE(k.run() == sim::Kernel::Outcome::finished);
 
-    // Byte 0 as above: held until t_in, ack [t_in, t_in + 4 h]. Byte 1 then starts at the ack's
-    // end (its gap ended long before): s_1 = t_in + 4 h, and the rest stream with the input
-    // waiting, s_k = s_1 + 23 (k - 1) h. Sender: s_3 + 15 h; receiver: s_3 + 22 h.
+    // Byte 0 as above: held until t_in, ack [t_in, t_in + 4 h]. Byte 1 then starts when the
+    // sender's turnaround ends, 12 h after that ack's start: s_1 = t_in + 12 h, and the rest
+    // stream with the input waiting, s_k = s_1 + 23 (k - 1) h. Sender: s_3 + 15 h; receiver:
+    // s_3 + 22 h.
     const Time start = Time::at(cost(a, Operation::output, n));
     const Time t_in = Time::at(b.clock().cycles(late) + cost(b, Operation::input, n));
     const auto data_start = times(l, Side::a, Kind::data_start);
@@ -325,7 +346,7 @@ TEST_CASE("a late receiver: the byte waits in the one-byte buffer and is acknowl
     REQUIRE(ack_start.size() == n);
     CHECK(data_start[0] == start);
     CHECK(ack_start[0] == t_in);
-    const Time s1 = t_in + half_bits(l, 4);
+    const Time s1 = t_in + half_bits(l, 12);
     for (std::uint32_t i = 1; i < n; ++i) {
       CAPTURE(i);
       CHECK(data_start[i] == s1 + half_bits(l, 23 * (i - 1)));

@@ -77,9 +77,10 @@ constexpr Row kTable81[] = {{5, 450, 670}, {10, 910, 1250}, {20, 1740, 2350}};
 TEST_CASE("one way, a long message runs at 11.5 bit times a byte: 1739 KB/s at 20 Mbit/s, "
           "within 1% of Table 8.1's 1740",
           "[link][throughput]") {
-  // The overlapped ack ends 7.5 bit times after a byte's start, before the wire is free
-  // (11 bit times) and the gap has passed (11.5): the gap sets the pace, 11.5 bit times a byte.
-  // At 20 Mbit/s that is 575 ns a byte, 10^9 / 575 = 1739.1 KB/s.
+  // The overlapped ack starts 5.5 bit times after a byte's start (and ends at 7.5), before the
+  // wire is free (11 bit times); the next byte follows the turnaround, 6 bit times after the
+  // ack's start: 11.5 bit times a byte. At 20 Mbit/s that is 575 ns a byte, 10^9 / 575 =
+  // 1739.1 KB/s; at 10 Mbit/s 1150 ns, 869.6 KB/s; at 5 Mbit/s 2300 ns, 434.8 KB/s.
   for (const Row& row : kTable81) {
     CAPTURE(row.mbit);
     sim::Kernel k;
@@ -90,17 +91,24 @@ TEST_CASE("one way, a long message runs at 11.5 bit times a byte: 1739 KB/s at 2
   CHECK(uni20 == Approx(1740.0).epsilon(0.01));
 }
 
-TEST_CASE("both ways, each direction runs at 13 bit times a byte", "[link][throughput]") {
-  // Each wire carries a byte's data (11 bit times) and the ack of the other direction's byte
-  // (2 bit times) back to back (see the protocol test "both directions at once").
+TEST_CASE("both ways, each direction runs at 17 bit times a byte: 2353 KB/s in all at 20 Mbit/s, "
+          "within 1% of Table 8.1's 2350",
+          "[link][throughput]") {
+  // Each byte's ack is due 5.5 bit times after its start, but the opposite wire carries that
+  // side's own data packet until 11 bit times: the ack runs from 11 to 13, and the next byte
+  // follows the turnaround, 6 bit times after the ack's start: 17 bit times a byte per
+  // direction (protocol test "both directions at once"). At 20 Mbit/s, 850 ns a byte, so
+  // 2 * 10^9 / 850 = 2352.9 KB/s in all; at 10 Mbit/s 1176.5 KB/s; at 5 Mbit/s 588.2 KB/s.
   for (const Row& row : kTable81) {
     CAPTURE(row.mbit);
     sim::Kernel k;
     const Link l(k, "speed", row.mbit);
     const auto [ab, ba] = both_ways(row.mbit);
-    CHECK(ab == half_bits(l, 26));
-    CHECK(ba == half_bits(l, 26));
+    CHECK(ab == half_bits(l, 34));
+    CHECK(ba == half_bits(l, 34));
   }
+  const auto [ab20, ba20] = both_ways(20);
+  CHECK(kbytes_per_s(ab20) + kbytes_per_s(ba20) == Approx(2350.0).epsilon(0.01));
 }
 
 TEST_CASE("the model's throughput table against Table 8.1", "[link][throughput][report]") {

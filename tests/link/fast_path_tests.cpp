@@ -1,0 +1,373 @@
+// The fast path (runs of bytes in one kernel event) against the detailed model (an event per
+// packet edge): the same random scenarios run in both modes must give the same packet events,
+// the same observations at any instant and the same process wake-up times, to the picosecond.
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "emulator/occam/alt.hpp"
+#include "link_harness.hpp"
+
+using namespace t800emu;
+using namespace t800emu::link_test;
+using Kind = PacketEvent::Kind;
+
+namespace {
+
+// A channel object for the variable-size messages below: the link's transport is called
+// directly with each message's size, so its declared size does not matter.
+using Wire = Channel<std::uint8_t>;
+
+// One message of a script: its size, and the CPU cycles each end computes before its turn.
+struct Message {
+  std::uint32_t bytes;
+  std::uint64_t sender_cycles, receiver_cycles;
+  bool alt;  // the receiver first waits in an ALT on the channel
+};
+
+struct Log {
+  std::vector<Time> wakeups;  // after every communication
+  std::vector<std::uint8_t> data;
+};
+
+sim::Task send_script(Process& p, occam::Transport& t, Wire& c, const std::vector<Message>& script,
+                      const std::vector<std::uint8_t>& data, Log& log) {
+  std::size_t at = 0;
+  for (const Message& m : script) {
+    p.charge(m.sender_cycles);
+    co_await p.spend();
+    co_await t.output(p, c, data.data() + at, m.bytes);
+    at += m.bytes;
+    log.wakeups.push_back(p.now());
+  }
+}
+
+sim::Task receive_script(Process& p, occam::Transport& t, Wire& c, const std::vector<Message>& script, Log& log) {
+  std::vector<std::uint8_t> buffer(64);
+  for (const Message& m : script) {
+    p.charge(m.receiver_cycles);
+    co_await p.spend();
+    if (m.alt) {
+      int chosen = -1;
+      occam::Alt alt{occam::Alt::input(c)};
+      co_await alt.select(p, chosen);
+      log.wakeups.push_back(p.now());
+    }
+    co_await t.input(p, c, buffer.data(), m.bytes);
+    log.data.insert(log.data.end(), buffer.begin(), buffer.begin() + m.bytes);
+    log.wakeups.push_back(p.now());
+  }
+}
+
+// Inputs each message from one link and outputs it on the next, after some computing.
+sim::Task relay_script(Process& p, occam::Transport& in, Wire& from, occam::Transport& out, Wire& to,
+                       const std::vector<Message>& script, std::vector<std::uint64_t> cycles, Log& log) {
+  std::vector<std::uint8_t> buffer(64);
+  for (std::size_t i = 0; i < script.size(); ++i) {
+    co_await in.input(p, from, buffer.data(), script[i].bytes);
+    log.wakeups.push_back(p.now());
+    p.charge(cycles[i]);
+    co_await p.spend();
+    co_await out.output(p, to, buffer.data(), script[i].bytes);
+    log.wakeups.push_back(p.now());
+  }
+}
+
+// What every link shows at one instant.
+struct Snapshot {
+  Time at;
+  std::vector<std::vector<PacketEvent>> traces;
+  std::vector<std::uint64_t> bytes, messages;
+  std::vector<Duration> busy;
+  bool operator==(const Snapshot&) const = default;
+};
+
+struct Probe {
+  const sim::Kernel* kernel = nullptr;
+  std::vector<Link*> links;
+  std::vector<Snapshot> taken;
+  static void take(void* self, std::uint64_t) {
+    Probe& pr = *static_cast<Probe*>(self);
+    Snapshot s;
+    s.at = pr.kernel->now();
+    for (Link* l : pr.links) {
+      s.traces.push_back(l->trace());
+      for (const Side side : {Side::a, Side::b}) {
+        s.bytes.push_back(l->bytes(side));
+        s.messages.push_back(l->messages(side));
+        s.busy.push_back(l->busy(side));
+      }
+    }
+    pr.taken.push_back(std::move(s));
+  }
+};
+
+struct Outcome {
+  sim::Kernel::Outcome outcome{};
+  Time end;
+  std::vector<Log> logs;
+  std::vector<std::vector<std::uint8_t>> sent;  // what each receiving log should hold
+  std::vector<int> receiving;                    // index in logs of each receiver
+  std::vector<Snapshot> snapshots;
+  Snapshot final;
+  std::uint64_t link_events = 0, messages = 0, all_events = 0;
+};
+
+std::vector<Message> random_script(std::mt19937_64& rng, int max_messages) {
+  std::uniform_int_distribution<int> count(1, max_messages), size(1, 48), cycles(0, 400), coin(0, 9);
+  std::vector<Message> s(static_cast<std::size_t>(count(rng)));
+  for (Message& m : s) {
+    m.bytes = static_cast<std::uint32_t>(size(rng));
+    // Often no computing at all, so ends meet at the same instants.
+    m.sender_cycles = coin(rng) < 3 ? 0 : static_cast<std::uint64_t>(cycles(rng));
+    m.receiver_cycles = coin(rng) < 3 ? 0 : static_cast<std::uint64_t>(cycles(rng));
+    m.alt = coin(rng) == 0;
+  }
+  return s;
+}
+
+std::vector<std::uint8_t> random_bytes(std::mt19937_64& rng, const std::vector<Message>& script) {
+  std::vector<std::uint8_t> d;
+  for (const Message& m : script) {
+    for (std::uint32_t i = 0; i < m.bytes; ++i) d.push_back(static_cast<std::uint8_t>(rng()));
+  }
+  return d;
+}
+
+// A chain of 2 to 4 processors joined by links of random speeds. Each direction of each link
+// carries a random script, or (with probability 1/2) the forward directions carry one relayed
+// stream from the first processor to the last. Random probes look at every link.
+Outcome run_scenario(std::uint64_t seed, bool detailed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> nodes(2, 4), speed(0, 2), coin(0, 1), pri(0, 3);
+  const int n = nodes(rng);
+  constexpr int kSpeeds[] = {5, 10, 20};
+
+  sim::Kernel k;
+  std::vector<std::unique_ptr<Processor>> cpus;
+  for (int i = 0; i < n; ++i) cpus.push_back(std::make_unique<Processor>(k, "P" + std::to_string(i), Clock::mhz20()));
+  std::vector<std::unique_ptr<Link>> links;
+  std::vector<std::unique_ptr<Wire>> fwd, back;
+  for (int i = 0; i + 1 < n; ++i) {
+    links.push_back(std::make_unique<Link>(k, "L" + std::to_string(i), kSpeeds[speed(rng)], detailed));
+    links.back()->enable_trace();
+    fwd.push_back(std::make_unique<Wire>("f" + std::to_string(i)));
+    back.push_back(std::make_unique<Wire>("b" + std::to_string(i)));
+    links.back()->connect(Side::a, *fwd.back());
+    links.back()->connect(Side::b, *back.back());
+  }
+
+  Outcome o;
+  o.logs.reserve(64);
+  std::vector<std::vector<Message>> scripts;
+  scripts.reserve(64);
+  std::vector<std::vector<std::uint8_t>> data;
+  data.reserve(64);
+  std::vector<std::uint64_t> relay_cycles;
+  auto priority = [&] { return pri(rng) == 0 ? Priority::high : Priority::low; };
+
+  // One direction: sender on `from_cpu`, receiver on `to_cpu`.
+  auto add_pair = [&](Processor& from_cpu, Processor& to_cpu, Link& l, Side side, Wire& c, std::vector<Message> s) {
+    scripts.push_back(std::move(s));
+    data.push_back(random_bytes(rng, scripts.back()));
+    const auto& script = scripts.back();
+    const auto& bytes = data.back();
+    o.logs.emplace_back();
+    Log& out_log = o.logs.back();
+    o.logs.emplace_back();
+    Log& in_log = o.logs.back();
+    o.sent.push_back(bytes);
+    o.receiving.push_back(static_cast<int>(o.logs.size()) - 1);
+    occam::Transport& t = l.transport_from(side);
+    const Priority ps = priority(), pr = priority();
+    launch(to_cpu, "in", [&](Process& p) { return receive_script(p, t, c, script, in_log); }, pr);
+    launch(from_cpu, "out", [&](Process& p) { return send_script(p, t, c, script, bytes, out_log); }, ps);
+  };
+
+  const bool relay = n >= 3 && coin(rng) == 1;
+  if (relay) {
+    scripts.push_back(random_script(rng, 5));
+    data.push_back(random_bytes(rng, scripts.back()));
+    const auto& script = scripts.back();
+    const auto& bytes = data.back();
+    std::uniform_int_distribution<int> cycles(0, 200);
+    o.logs.emplace_back();
+    Log& src = o.logs.back();
+    launch(*cpus[0], "source",
+           [&](Process& p) { return send_script(p, links[0]->transport_from(Side::a), *fwd[0], script, bytes, src); },
+           priority());
+    for (int i = 1; i + 1 < n; ++i) {
+      std::vector<std::uint64_t> c;
+      for (std::size_t m = 0; m < script.size(); ++m) c.push_back(static_cast<std::uint64_t>(cycles(rng)));
+      o.logs.emplace_back();
+      Log& lg = o.logs.back();
+      Link& in = *links[static_cast<std::size_t>(i - 1)];
+      Link& out = *links[static_cast<std::size_t>(i)];
+      Wire& from = *fwd[static_cast<std::size_t>(i - 1)];
+      Wire& to = *fwd[static_cast<std::size_t>(i)];
+      launch(*cpus[static_cast<std::size_t>(i)], "relay",
+             [&, c](Process& p) {
+               return relay_script(p, in.transport_from(Side::a), from, out.transport_from(Side::a), to, script, c, lg);
+             },
+             priority());
+    }
+    o.logs.emplace_back();
+    Log& sink = o.logs.back();
+    o.sent.push_back(bytes);
+    o.receiving.push_back(static_cast<int>(o.logs.size()) - 1);
+    launch(*cpus[static_cast<std::size_t>(n - 1)], "sink",
+           [&](Process& p) { return receive_script(p, links.back()->transport_from(Side::a), *fwd.back(), script, sink); },
+           priority());
+  }
+  for (int i = 0; i + 1 < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    if (!relay && coin(rng) == 1) add_pair(*cpus[u], *cpus[u + 1], *links[u], Side::a, *fwd[u], random_script(rng, 6));
+    if (coin(rng) == 1) add_pair(*cpus[u + 1], *cpus[u], *links[u], Side::b, *back[u], random_script(rng, 6));
+  }
+
+  // Probes at odd picoseconds: never at a packet edge or a CPU cycle boundary.
+  Probe probe;
+  probe.kernel = &k;
+  for (auto& l : links) probe.links.push_back(l.get());
+  std::uniform_int_distribution<std::int64_t> when(0, 400'000'000);
+  for (int i = 0; i < 12; ++i) k.call_at(Time::at(Duration::ps(when(rng) | 1)), &Probe::take, &probe);
+
+  o.outcome = k.run();
+  // For chasing a difference: LINK_SEED=n runs one scenario, LINK_DEBUG=1 dumps it.
+  if (std::getenv("LINK_DEBUG") != nullptr) {
+    for (auto& c : cpus) {
+      for (const Process* p : c->processes()) {
+        std::fprintf(stderr, "%s %s: %d %s\n", c->name().c_str(), p->name().c_str(), static_cast<int>(p->wait_state().kind), p->wait_state().object.c_str());
+      }
+    }
+    for (auto& l : links) {
+      std::fprintf(stderr, "%s %d: bytes %lu/%lu\n", l->name().c_str(), l->mbit_per_s(), l->bytes(Side::a), l->bytes(Side::b));
+      for (const auto& e : l->trace()) std::fprintf(stderr, "  %ld %s %s %u %lu\n", e.at.ps(), link::to_string(e.from), link::to_string(e.kind), e.byte, e.message);
+    }
+    for (std::size_t i = 0; i < scripts.size(); ++i) {
+      std::fprintf(stderr, "script %zu:", i);
+      for (const auto& m : scripts[i]) std::fprintf(stderr, " %u/%lu/%lu/%d", m.bytes, m.sender_cycles, m.receiver_cycles, m.alt);
+      std::fprintf(stderr, "\n");
+    }
+  }
+  o.end = k.now();
+  o.snapshots = probe.taken;
+  Probe::take(&probe, 0);
+  o.final = probe.taken.back();
+  for (auto& l : links) {
+    o.link_events += l->kernel_events();
+    o.messages += l->messages(Side::a) + l->messages(Side::b);
+  }
+  o.all_events = k.events_processed();
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("the fast path gives the detailed model's packet events, observations and wake-ups exactly, "
+          "in random scenarios",
+          "[link][fast]") {
+  std::uint64_t detailed_events = 0, fast_events = 0, messages = 0, stuck = 0;
+  for (std::uint64_t seed = 1; seed <= 400; ++seed) {
+    if (const char* only = std::getenv("LINK_SEED"); only != nullptr && std::strtoull(only, nullptr, 10) != seed) continue;
+    CAPTURE(seed);
+    const Outcome d = run_scenario(seed, true);
+    const Outcome f = run_scenario(seed, false);
+    // An ALT that blocks while the first byte arrives during its altwt misses the wake-up (an
+    // occam-layer race, alt.cpp): the scenario then ends idle, the same way in both modes.
+    REQUIRE((d.outcome == sim::Kernel::Outcome::finished || d.outcome == sim::Kernel::Outcome::idle));
+    if (d.outcome != sim::Kernel::Outcome::finished) ++stuck;
+    CHECK(f.outcome == d.outcome);
+    CHECK(f.end == d.end);
+    REQUIRE(f.logs.size() == d.logs.size());
+    for (std::size_t i = 0; i < d.logs.size(); ++i) {
+      CAPTURE(i);
+      CHECK(f.logs[i].wakeups == d.logs[i].wakeups);
+    }
+    // Every receiver got what its sender sent, in both modes.
+    for (std::size_t i = 0; i < d.receiving.size() && d.outcome == sim::Kernel::Outcome::finished; ++i) {
+      CHECK(d.logs[static_cast<std::size_t>(d.receiving[i])].data == d.sent[i]);
+      CHECK(f.logs[static_cast<std::size_t>(f.receiving[i])].data == f.sent[i]);
+    }
+    REQUIRE(f.snapshots.size() == d.snapshots.size());
+    for (std::size_t i = 0; i < d.snapshots.size(); ++i) {
+      CAPTURE(i);
+      CHECK(f.snapshots[i] == d.snapshots[i]);
+    }
+    CHECK(f.final == d.final);
+    detailed_events += d.link_events;
+    fast_events += f.link_events;
+    messages += d.messages;
+  }
+  // Not a property of correctness, but the point of the fast path: it must save events here.
+  CHECK(fast_events < detailed_events);
+  CHECK(stuck < 40);  // most scenarios run to the end
+  WARN("random scenarios: link events per message, detailed " << static_cast<double>(detailed_events) / messages
+                                                              << ", fast " << static_cast<double>(fast_events) / messages
+                                                              << "; " << stuck << " of 400 ended idle (ALT race)");
+}
+
+TEST_CASE("switching to the detailed model in the middle of a run continues it exactly", "[link][fast]") {
+  // A 64-byte message one way; at 20 Mbit/s the run lasts 63 * 23 h = 36.2 us. Switching the
+  // mode at odd instants inside it must not change a single packet edge or wake-up.
+  constexpr std::uint32_t n = 64;
+  auto run = [&](int switch_at_ns) {
+    sim::Kernel k;
+    Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
+    Link l(k, "A.0-B.0", 20);
+    l.enable_trace();
+    Channel<Bytes<n>> c("c");
+    l.connect(Side::a, c);
+    Time sent, received;
+    Bytes<n> got{};
+    launch(b, "in", [&](Process& p) { return input_once(p, c, got, received); });
+    launch(a, "out", [&](Process& p) { return output_once(p, c, pattern<n>(), sent); });
+    if (switch_at_ns >= 0) {
+      k.run(Time::at(Duration::ps(std::int64_t{switch_at_ns} * 1000 + 1)));
+      l.set_detailed(true);
+    }
+    REQUIRE(k.run() == sim::Kernel::Outcome::finished);
+    REQUIRE(got == pattern<n>());
+    return std::make_tuple(l.trace(), sent, received);
+  };
+  const auto reference = run(-1);
+  for (const int at : {0, 1000, 2013, 5000, 17777, 30000, 36000}) {
+    CAPTURE(at);
+    CHECK(run(at) == reference);
+  }
+}
+
+TEST_CASE("a long one-way message takes a handful of kernel events in the fast path, five a byte in the detailed "
+          "model",
+          "[link][fast]") {
+  // Detailed, per byte: the data start (arbitration), the ack point, the ack start
+  // (arbitration), the ack end and the data end: 5 events. Fast: the first byte's start, the
+  // run's event at the last byte's start, and the last byte's other four: 6 events a message.
+  constexpr std::uint32_t n = 256;
+  auto events = [&](bool detailed) {
+    sim::Kernel k;
+    Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
+    Link l(k, "A.0-B.0", 20, detailed);
+    Channel<Bytes<n>> c("c");
+    l.connect(Side::a, c);
+    Time sent, received;
+    Bytes<n> got{};
+    launch(b, "in", [&](Process& p) { return input_once(p, c, got, received); });
+    launch(a, "out", [&](Process& p) { return output_once(p, c, pattern<n>(), sent); });
+    REQUIRE(k.run() == sim::Kernel::Outcome::finished);
+    REQUIRE(got == pattern<n>());
+    return l.kernel_events();
+  };
+  const std::uint64_t detailed = events(true), fast = events(false);
+  CHECK(detailed == 5 * n);
+  CHECK(fast == 6);
+  WARN("one 256-byte message one way: " << detailed << " link events detailed, " << fast << " fast");
+}

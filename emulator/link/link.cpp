@@ -88,7 +88,7 @@ void Link::enable_trace(bool on) {
 const std::vector<PacketEvent>& Link::trace() const {
   if (!run_.active || !tracing_) return trace_;
   trace_view_ = trace_;
-  run_edges(trace_view_);
+  run_edges(trace_view_, kernel_.now());
   return trace_view_;
 }
 
@@ -148,14 +148,18 @@ bool Link::try_start_run(Side from) {
   return true;
 }
 
-// Runs the run's events up to now, in kernel order, with the detailed handlers (they schedule
-// into pending_ while the run is active), then gives the rest to the kernel. Link events at one
-// instant are order-independent (kick), so replaying those at now before the caller acts gives
-// the detailed model's state.
+// Ends the run at now: moves the state in closed form to the start of the last byte that has
+// started, replays that byte's events up to now, in kernel order, with the detailed handlers
+// (they schedule into pending_ while the run is active), then gives the rest to the kernel.
+// Link events at one instant are order-independent (kick), so replaying those at now before the
+// caller acts gives the detailed model's state.
 void Link::materialize() {
   if (!run_.active) return;
   const sim::Time t = kernel_.now();
   ++run_.epoch;
+  const auto k = static_cast<std::uint32_t>(
+      std::min<std::int64_t>(run_.length - 1, (t - run_.start) / run_.step));
+  if (k > 0) skip_to(k);
   replaying_ = true;
   for (;;) {
     auto next = pending_.end();
@@ -182,11 +186,43 @@ void Link::materialize() {
 
 void Link::on_run_end(void* self, std::uint64_t) { static_cast<Link*>(self)->materialize(); }
 
+// The state the detailed model has just after byte run_.first + k has started (k >= 1): bytes
+// before it fully sent, acknowledged and delivered, its own data packet on the wire and its two
+// events (ack point, data end) pending, as start_data leaves them. pending_ holds only the first
+// byte's two events, none processed yet.
+void Link::skip_to(std::uint32_t k) {
+  const std::size_t i = index(run_.from), o = index(other(run_.from));
+  Sender& s = senders_[i];
+  Receiver& r = receivers_[i];
+  const sim::Time ds = run_.start + run_.step * k;
+  if (tracing_) run_edges(trace_, ds);
+  const std::uint32_t byte = run_.first + k;
+  std::memcpy(r.dst + r.got, s.src + run_.first, k);
+  r.got += k;
+  r.acked += k;
+  r.slot = Receiver::Slot::arriving;
+  r.identified = false;
+  r.acknowledged = false;
+  std::memcpy(&r.value, s.src + byte, 1);
+  r.byte = byte;
+  r.message = s.message;
+  s.next = byte + 1;
+  s.had_ack = true;
+  s.last_ack_start = ds - run_.step + ack_delay_;
+  wires_[i].bytes += k;
+  wires_[i].busy_time += data_time_ * k;
+  wires_[o].busy_time += ack_time_ * k;
+  wires_[o].ack_byte = byte - 1;
+  wires_[o].ack_message = s.message;
+  pending_.clear();
+  pending_.push_back(Pending{ds + ack_delay_, pending_seq_++, &on_data_identified, i, {}});
+  pending_.push_back(Pending{ds + data_time_, pending_seq_++, &on_data_end, i, {}});
+}
+
 // Byte first + k starts at start + k step; its ack runs from ack_delay_ after that for
 // ack_time_, its data packet for data_time_. The first byte's start is already in trace_; the
 // last byte's other edges come after the run.
-void Link::run_edges(std::vector<PacketEvent>& out) const {
-  const sim::Time t = kernel_.now();
+void Link::run_edges(std::vector<PacketEvent>& out, sim::Time t) const {
   const std::uint64_t message = senders_[index(run_.from)].message;
   const std::size_t from = out.size();
   for (std::uint32_t k = 0; k < run_.length; ++k) {

@@ -217,8 +217,9 @@ class Link {
   bool try_start_run(Side from);  // after start_data: hold the next bytes' events, if safe
   void materialize();             // end the run at now, replaying its events up to now
   sim::Time run_last_start() const { return run_.start + run_.step * (run_.length - 1); }
-  // The run's packet edges up to now that are not yet in trace_ / counted, computed.
-  void run_edges(std::vector<PacketEvent>& out) const;
+  void skip_to(std::uint32_t k);  // closed form: the state as byte first + k starts
+  // The run's packet edges up to t that are not yet in trace_, and its packets ended by now.
+  void run_edges(std::vector<PacketEvent>& out, sim::Time t) const;
   std::uint64_t run_data_ended() const;
   std::uint64_t run_acks_ended() const;
 

@@ -34,9 +34,10 @@
 // for at least one more byte and the opposite direction is wholly idle, nothing but the other
 // side starting an output can change the next bytes' times, so the link keeps the packet events
 // of those bytes in its own queue and schedules one kernel event, at the start of the run's last
-// byte. There, or when the other side starts an output, or when the mode changes, it replays its
-// queue up to that instant with the same handlers and hands what is left to the kernel, so the
-// detailed model continues from the same state. trace(), bytes() and busy() compute a run's
+// byte. There, or when the other side starts an output, or when the mode changes, it sets its
+// state in closed form to the detailed model's at the start of the latest byte, replays that
+// byte's events up to that instant with the same handlers and hands what is left to the kernel,
+// so the detailed model continues from the same state. trace(), bytes() and busy() compute a run's
 // packet edges up to now on demand. The Link must outlive the kernel run: pending events point
 // to it.
 #include <array>

@@ -10,6 +10,11 @@ namespace t800emu::link {
 
 namespace t8 = t800::facts;
 
+// The fast path's closed form (try_start_run, run_edges) assumes an ack ends before the
+// turnaround does and before its data packet ends, so a byte's edges never tie.
+static_assert(2 * t8::link_ack_bits <= t8::link_ack_to_data_half_bits);
+static_assert(t8::link_ack_delay_half_bits + 2 * t8::link_ack_bits < 2 * t8::link_data_bits);
+
 const char* to_string(Side s) { return s == Side::a ? "a" : "b"; }
 
 const char* to_string(PacketEvent::Kind k) {

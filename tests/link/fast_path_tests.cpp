@@ -331,14 +331,16 @@ TEST_CASE("switching to the detailed model in the middle of a run continues it e
     launch(b, "in", [&](Process& p) { return input_once(p, c, got, received); });
     launch(a, "out", [&](Process& p) { return output_once(p, c, pattern<n>(), sent); });
     if (switch_at_ns >= 0) {
-      k.run(Time::at(Duration::ps(std::int64_t{switch_at_ns} * 1000 + 1)));
-      l.set_detailed(true);
+      // From a kernel event at that instant, as a process would.
+      k.call_at(Time::at(Duration::ps(std::int64_t{switch_at_ns} * 1000 + 1)),
+                +[](void* link, std::uint64_t) { static_cast<Link*>(link)->set_detailed(true); }, &l);
     }
     REQUIRE(k.run() == sim::Kernel::Outcome::finished);
     REQUIRE(got == pattern<n>());
     return std::make_tuple(l.trace(), sent, received);
   };
   const auto reference = run(-1);
+  REQUIRE(std::get<0>(reference).size() == 4 * n);
   for (const int at : {0, 1000, 2013, 5000, 17777, 30000, 36000}) {
     CAPTURE(at);
     CHECK(run(at) == reference);

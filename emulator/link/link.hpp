@@ -38,7 +38,9 @@
 // state in closed form to the detailed model's at the start of the latest byte, replays that
 // byte's events up to that instant with the same handlers and hands what is left to the kernel,
 // so the detailed model continues from the same state. trace(), bytes() and busy() compute a run's
-// packet edges up to now on demand. The Link must outlive the kernel run: pending events point
+// packet edges up to the kernel's now on demand (after Kernel::run(limit) stops early, now is the
+// last event's time, which in fast mode may be earlier than the detailed model's last link event
+// before the limit; from inside an event the two agree). The Link must outlive the kernel run: pending events point
 // to it.
 #include <array>
 #include <cstdint>

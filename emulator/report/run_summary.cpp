@@ -41,8 +41,8 @@ std::string format_text(const RunSummary& s) {
                    s.latency_mean_us));
   line(fmt::format("throughput: the network could sustain {:.0f} periods/s", s.throughput_per_s));
   for (const auto& p : s.processors) {
-    line(fmt::format("processor {}: busy {:.2f}% (high priority {:.2f}%), preemptions {}, timeslices {}", p.name,
-                     100 * p.busy_share, 100 * p.busy_high_share, p.preemptions, p.timeslices));
+    line(fmt::format("processor {}: busy {:.2f}% (high priority {:.2f}%), idle {:.2f}%, preemptions {}, timeslices {}", p.name,
+                     100 * p.busy_share, 100 * p.busy_high_share, 100 * (1 - p.busy_share), p.preemptions, p.timeslices));
   }
   for (const auto& l : s.links) {
     line(fmt::format("link {} at {} Mbit/s: {} bytes, busy {:.2f}%", l.name, l.mbit_per_s, l.bytes, 100 * l.busy_share));

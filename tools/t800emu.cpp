@@ -1,10 +1,15 @@
 // t800emu: the command line. Argument parsing only; the work is in tools/app and the library.
-// Exit codes (README.md): 0 success, 1 emulation error (deadlock, a process failed,
-// time bound reached), 2 usage or input error.
+// Exit codes (README.md, docs/reliability.md): 0 success, 1 emulation error (deadlock, a
+// process failed, time bound reached), 2 usage or input error, 3 internal error (a bug).
+#include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -21,7 +26,10 @@ using namespace t800emu;
 
 namespace {
 
-constexpr int kOk = 0, kEmulationError = 1, kUsageError = 2;
+constexpr int kOk = 0, kEmulationError = 1, kUsageError = 2, kInternalError = 3;
+
+// --max-time bounds, the same as the topology's PARAM max.time.s (tools/app/run.cpp).
+constexpr double kMinMaxTimeS = 1e-6, kMaxMaxTimeS = 1e5;
 
 const char* kUsage = R"(usage: t800emu [run] [TOPOLOGY] [options]
        t800emu costs
@@ -64,6 +72,44 @@ bool write_whole(const std::string& path, const std::string& text, std::string& 
   return true;
 }
 
+// Option values are read as text and checked here, so that a message names the value as the
+// user wrote it (program_options would read "-1" into an unsigned as 18446744073709551615).
+bool parse_periods(const std::string& text, std::uint64_t& periods, std::string& error) {
+  const auto out_of_range = [&] {
+    error = fmt::format("--periods {} is out of range (expected 1 .. {})", text, app::kMaxPeriods);
+    return false;
+  };
+  const std::size_t sign = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+  if (sign == text.size() || text.find_first_not_of("0123456789", sign) != std::string::npos) {
+    error = fmt::format("--periods '{}' is not a whole number (expected 1 .. {})", text, app::kMaxPeriods);
+    return false;
+  }
+  if (text[0] == '-') return out_of_range();  // -0 included: 0 is out of range too
+  std::uint64_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data() + sign, text.data() + text.size(), value);
+  if (ec != std::errc{} || end != text.data() + text.size() || value < 1 || value > app::kMaxPeriods) {
+    return out_of_range();
+  }
+  periods = value;
+  return true;
+}
+
+bool parse_max_time(const std::string& text, double& seconds, std::string& error) {
+  double value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  const bool number = ec == std::errc{} && end == text.data() + text.size() && std::isfinite(value);
+  if (!number && ec != std::errc::result_out_of_range) {
+    error = fmt::format("--max-time '{}' is not a number of seconds", text);
+    return false;
+  }
+  if (!number || !(value >= kMinMaxTimeS && value <= kMaxMaxTimeS)) {
+    error = fmt::format("--max-time {} is out of range (expected {:.6f} .. {:.0f} s)", text, kMinMaxTimeS, kMaxMaxTimeS);
+    return false;
+  }
+  seconds = value;
+  return true;
+}
+
 std::string cost_table_text() {
   std::string out = "instruction            cycles  bytes  source (confidence)\n";
   for (const auto& i : t800::kInstructions) {
@@ -83,13 +129,13 @@ int main(int argc, char** argv) {
   opts.add_options()
       ("help,h", "show this help")
       ("version", "print the version")
-      ("periods", po::value<std::uint64_t>(), "control periods to emulate (default: the topology's PARAM periods, else 1000)")
+      ("periods", po::value<std::string>(), "control periods to emulate (default: the topology's PARAM periods, else 1000)")
       ("precision", po::value<std::string>(), "REAL32 or REAL64")
       ("trig", po::value<std::string>(), "once (trigonometric values once, in level 1) or where-written")
       ("parameters", po::value<std::string>(), "VAL (robot parameters are constants) or variables")
       ("format", po::value<std::string>()->default_value("text"), "text or json")
       ("output,o", po::value<std::string>(), "write the report to this file (whole or not at all)")
-      ("max-time", po::value<double>(), "stop the emulation at this many emulated seconds");
+      ("max-time", po::value<std::string>(), "stop the emulation at this many emulated seconds");
   po::options_description hidden;
   hidden.add_options()("words", po::value<std::vector<std::string>>(), "command and topology");
   po::options_description all;
@@ -106,7 +152,8 @@ int main(int argc, char** argv) {
     return kUsageError;
   }
   if (vm.count("help")) {
-    std::cout << kUsage << "\n" << opts << "\nExit codes: 0 success, 1 emulation error (deadlock, failure, time bound), 2 usage or input error.\n";
+    std::cout << kUsage << "\n" << opts << "\nExit codes: 0 success, 1 emulation error (deadlock, failure, time bound), 2 usage or input error,\n"
+                 "3 internal error.\n";
     return kOk;
   }
   if (vm.count("version")) {
@@ -120,6 +167,9 @@ int main(int argc, char** argv) {
   if (!words.empty() && (words[0] == "run" || words[0] == "costs")) {
     command = words[0];
     words.erase(words.begin());
+  } else if (words.size() > 1) {  // "t800emu FILE" runs FILE; two words start with a command
+    fmt::print(stderr, "t800emu: error: unknown command '{}' (expected run or costs)\n", words[0]);
+    return kUsageError;
   }
   const std::string format = vm["format"].as<std::string>();
   if (format != "text" && format != "json") {
@@ -140,17 +190,25 @@ int main(int argc, char** argv) {
       return kUsageError;
     }
     app::RunOptions options;
-    if (vm.count("periods")) options.periods = vm["periods"].as<std::uint64_t>();
+    std::string error;
+    if (vm.count("periods")) {
+      std::uint64_t periods = 0;
+      if (!parse_periods(vm["periods"].as<std::string>(), periods, error)) {
+        fmt::print(stderr, "t800emu: error: {}\n", error);
+        return kUsageError;
+      }
+      options.periods = periods;
+    }
     if (vm.count("precision")) options.precision = vm["precision"].as<std::string>();
     if (vm.count("trig")) options.trig = vm["trig"].as<std::string>();
     if (vm.count("parameters")) options.parameters = vm["parameters"].as<std::string>();
     if (vm.count("max-time")) {
-      const double t = vm["max-time"].as<double>();
-      if (!(t > 0 && t <= 1e5)) {
-        fmt::print(stderr, "t800emu: error: --max-time {} is out of range (expected > 0 and <= 100000 s)\n", t);
+      double seconds = 0;
+      if (!parse_max_time(vm["max-time"].as<std::string>(), seconds, error)) {
+        fmt::print(stderr, "t800emu: error: {}\n", error);
         return kUsageError;
       }
-      options.max_time_s = t;
+      options.max_time_s = seconds;
     }
     try {
       const net::Topology topology = words.empty()
@@ -164,6 +222,12 @@ int main(int argc, char** argv) {
     } catch (const app::EmulationError& e) {
       fmt::print(stderr, "t800emu: {}\n", e.what());
       return kEmulationError;
+    } catch (const std::bad_alloc&) {
+      fmt::print(stderr, "t800emu: error: out of memory\n");
+      return kEmulationError;
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "t800emu: internal error (please report it): {}\n", e.what());
+      return kInternalError;
     }
   }
 

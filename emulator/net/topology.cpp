@@ -858,6 +858,9 @@ class Expander {
         fail(s.line, node.wait->column, fmt::format("WAIT {} is out of range (expected 0..15)", wait));
       }
     }
+    if (static_cast<std::size_t>(count) > limits::max_nodes - topology_.nodes.size()) {
+      fail(s.line, node.column, fmt::format("more than {} processors in the network", limits::max_nodes));
+    }
     spend(count - 1, s);  // each array element counts as a statement
     node_decls_.emplace(std::string(node.name),
                         NodeDecl{topology_.nodes.size(), count, node.count.has_value(), s.line});
@@ -941,6 +944,9 @@ class Expander {
     if (const auto it = placed_at_.find(process); it != placed_at_.end()) {
       fail(s.line, place.column, fmt::format("process {} is already placed at line {}", process, it->second));
     }
+    if (topology_.places.size() >= limits::max_places) {
+      fail(s.line, s.column, fmt::format("more than {} processes placed", limits::max_places));
+    }
     placed_at_.emplace(process, s.line);
     node_has_process_[node] = true;
     topology_.places.push_back(
@@ -952,7 +958,8 @@ class Expander {
       fail(s.line, param.column, fmt::format("PARAM {} is already set at line {}", param.name, it->second));
     }
     param_at_.emplace(std::string(param.name), s.line);
-    topology_.params.push_back(ParamSpec{std::string(param.name), param.value, at(s.line, param.value_column)});
+    topology_.params.push_back(ParamSpec{std::string(param.name), param.value, at(s.line, param.value_column),
+                                         at(s.line, param.column)});
   }
 
   Topology topology_;

@@ -51,6 +51,7 @@ struct ParamSpec {
   std::string name;
   std::string value;     // as written: a number ("-1.5e3") or a word ("REAL32")
   SourceLocation where;  // the value, so its user can report a bad number there
+  SourceLocation name_where;  // the name, for "unknown PARAM"
 };
 
 struct Topology {
@@ -84,6 +85,9 @@ namespace topology_limits {
 inline constexpr std::size_t max_file_bytes = 16u * 1024u * 1024u;
 inline constexpr std::size_t max_line_bytes = 4096;
 inline constexpr long max_array_size = 4096;                // elements of one [n] NODE array
+inline constexpr std::size_t max_nodes = 4096;              // processors in the network; so at most
+                                                            // 2 * 4096 links (each end once)
+inline constexpr std::size_t max_places = 16384;            // PLACE statements after expansion
 inline constexpr long max_expanded_statements = 1'000'000;  // statements run, counting each
                                                             // replicated copy and array element
 inline constexpr long max_evaluated_terms = 50'000'000;     // numbers, names and operators

@@ -42,9 +42,18 @@ add_test(NAME cli.driver_rejects_other_exit_code COMMAND ${EXPECT_EXIT} 0 -- sh 
 add_test(NAME cli.driver_rejects_success_when_failure_expected COMMAND ${EXPECT_EXIT} 2 -- sh -c "exit 0")
 add_test(NAME cli.driver_rejects_unmatched_stdout COMMAND ${EXPECT_EXIT} 0 -o "level" -- sh -c "echo costs")
 add_test(NAME cli.driver_rejects_unmatched_stderr COMMAND ${EXPECT_EXIT} 0 -e "level" -- sh -c "echo level")
+# -n (nothing written): output on stdout, or a file left at the --output path, is a failure
+add_test(NAME cli.driver_rejects_stdout_when_nothing_expected COMMAND ${EXPECT_EXIT} 2 -n -- sh -c "echo report; exit 2")
+add_test(NAME cli.driver_rejects_output_file_left
+         COMMAND ${EXPECT_EXIT} 2 -n -- sh -c "for a; do last=$a; done; [ -n \"$last\" ] && : >\"$last\"; exit 2" sh)
+add_test(NAME cli.driver_rejects_other_exit_code_with_output COMMAND ${EXPECT_EXIT} 2 -n -- sh -c "[ $# -eq 0 ] && exit 2; exit 0" sh)
 set_tests_properties(cli.driver_rejects_other_exit_code cli.driver_rejects_success_when_failure_expected
                      cli.driver_rejects_unmatched_stdout cli.driver_rejects_unmatched_stderr
+                     cli.driver_rejects_stdout_when_nothing_expected cli.driver_rejects_output_file_left
+                     cli.driver_rejects_other_exit_code_with_output
                      PROPERTIES WILL_FAIL TRUE)
+# and it accepts a command that fails the same way twice and writes nothing
+add_test(NAME cli.driver_accepts_nothing_written COMMAND ${EXPECT_EXIT} 2 -n -e "^bad$" -- sh -c "echo bad >&2; exit 2")
 
 # JSON report and --output
 add_executable(cli_tests main.cpp cli_tests.cpp)

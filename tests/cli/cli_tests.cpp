@@ -181,6 +181,21 @@ TEST_CASE("CLI --output into a missing directory: exit 2, nothing written", "[cl
   CHECK_FALSE(fs::exists(dir.path / "no"));
 }
 
+TEST_CASE("CLI --output onto a directory: exit 2, the directory untouched, no temporary left", "[cli][output]") {
+  const TempDir dir;
+  const fs::path target = dir.path / "report";
+  fs::create_directory(target);
+  const Result r = run({"--periods", "2", "--output", target.string()});
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err == "t800emu: error: cannot write " + target.string() + ": Is a directory\n");
+  CHECK(fs::is_directory(target));
+  CHECK(fs::is_empty(target));
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir.path)) names.push_back(e.path().filename().string());
+  CHECK(names == std::vector<std::string>{"report"});
+}
+
 TEST_CASE("a run is byte-for-byte reproducible from the command line", "[cli][determinism]") {
   for (const std::string format : {"text", "json"}) {
     const Result a = run({"--periods", "50", "--format", format}), b = run({"--periods", "50", "--format", format});
@@ -189,17 +204,13 @@ TEST_CASE("a run is byte-for-byte reproducible from the command line", "[cli][de
   }
 }
 
-// boost::program_options reads "-1" into the unsigned --periods as 2^64 - 1, so the user is
-// told "--periods 18446744073709551615 is out of range" for a value they never wrote. The exit
-// code is right (2); the message should name the value given.
-TEST_CASE("CLI --periods -1: exit 2", "[cli]") {
-  const Result r = run({"--periods", "-1"});
-  CHECK(r.code == 2);
-}
-
-TEST_CASE("CLI --periods -1: the message names -1", "[cli][!mayfail]") {
+// boost::program_options used to read "-1" into the unsigned --periods as 2^64 - 1, and the
+// user was told "--periods 18446744073709551615 is out of range" for a value they never wrote.
+// The value is now read as text, so the message names what was given.
+TEST_CASE("CLI --periods -1: exit 2, and the message names -1", "[cli]") {
   const Result r = run({"--periods", "-1"});
   INFO("stderr: " << r.err);
-  CHECK(r.err.find("-1") != std::string::npos);
-  CHECK(r.err.find("18446744073709551615") == std::string::npos);
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err == "t800emu: error: --periods -1 is out of range (expected 1 .. 100000000)\n");
 }

@@ -1,14 +1,17 @@
 #!/bin/sh
-# expect_exit.sh CODE [-o REGEX]... [-e REGEX]... [--] COMMAND [ARG...]
+# expect_exit.sh CODE [-o REGEX]... [-e REGEX]... [-n] [--] COMMAND [ARG...]
 #
 # Runs COMMAND and fails (exit 1) unless it exits with CODE, its standard output matches every
 # -o extended regular expression and its standard error every -e one (grep -E, line by line).
-# The command's output is passed through for the test log. Used by tests/cli/CMakeLists.txt: a
-# plain add_test with PASS_REGULAR_EXPRESSION would ignore the exit code.
+# With -n ("nothing written"), standard output must also be empty, and COMMAND is run a second
+# time with "--output DIR/report" appended: it must exit with CODE again and leave DIR empty
+# (no report, no temporary file). The command's output is passed through for the test log.
+# Used by tests/cli and tests/corpus: a plain add_test with PASS_REGULAR_EXPRESSION would ignore
+# the exit code.
 set -u
 
 usage() {
-  echo "usage: expect_exit.sh CODE [-o REGEX]... [-e REGEX]... [--] COMMAND [ARG...]" >&2
+  echo "usage: expect_exit.sh CODE [-o REGEX]... [-e REGEX]... [-n] [--] COMMAND [ARG...]" >&2
   exit 64
 }
 
@@ -21,12 +24,14 @@ esac
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/expect_exit.XXXXXX") || exit 70
 trap 'rm -rf "$tmp"' EXIT
-mkdir "$tmp/o" "$tmp/e" || exit 70
+mkdir "$tmp/o" "$tmp/e" "$tmp/written" || exit 70
 
 # Patterns are kept one a file, so they may hold any character.
 n=0
+nothing_written=0
 while [ $# -gt 0 ]; do
   case $1 in
+    -n) nothing_written=1; shift ;;
     -o | -e)
       [ $# -ge 2 ] || usage
       n=$((n + 1))
@@ -60,4 +65,24 @@ for stream in o e; do
     fi
   done
 done
+if [ "$nothing_written" -eq 1 ]; then
+  if [ -s "$tmp/out" ]; then
+    echo "expect_exit: standard output is not empty" >&2
+    status=1
+  fi
+  "$@" --output "$tmp/written/report" >"$tmp/out2" 2>"$tmp/err2"
+  got=$?
+  if [ "$got" -ne "$want" ]; then
+    echo "expect_exit: '$* --output ...' exited with $got, expected $want" >&2
+    status=1
+  fi
+  if [ -s "$tmp/out2" ]; then
+    echo "expect_exit: standard output is not empty with --output" >&2
+    status=1
+  fi
+  if [ -n "$(ls -A "$tmp/written")" ]; then
+    echo "expect_exit: --output left files behind: $(ls -A "$tmp/written")" >&2
+    status=1
+  fi
+fi
 exit $status

@@ -109,6 +109,8 @@ TEST_CASE("the example from the format reference parses and expands", "[topology
   CHECK(t.params[1].value == "REAL32");
   CHECK(t.params[1].where.line == 13);
   CHECK(t.params[1].where.column == 19);
+  CHECK(t.params[1].name_where.line == 13);
+  CHECK(t.params[1].name_where.column == 7);
 
   REQUIRE(t.find_node("worker[6]") != nullptr);
   CHECK(t.find_node("worker[6]")->wait_states == 2);
@@ -490,6 +492,25 @@ TEST_CASE("error: too many statements after expansion", "[topology][error]") {
   // 2^30 copies of a statement: must fail fast, not hang.
   CHECK(error_of(with_base(nested(30, "PAR z = 0 FOR 0\n" + std::string(62, ' ') + "PLACE c ON a"))) ==
         "farm.top:36:61: error: more than 1000000 statements after expanding replicators");
+}
+
+TEST_CASE("a network may hold up to 4096 processors and 16384 placed processes", "[topology][limits]") {
+  std::string text = "[4096] NODE w : T800\nPROGRAM p\nPAR i = 0 FOR 4096\n  PAR j = 0 FOR 4\n    PLACE c[i][j] ON w[i]\n";
+  const Topology t = parse_topology(text, "big.top");
+  CHECK(t.nodes.size() == topology_limits::max_nodes);
+  CHECK(t.places.size() == topology_limits::max_places);
+}
+
+TEST_CASE("error: more than 4096 processors in the network", "[topology][error][limits]") {
+  CHECK(error_of("[4000] NODE w : T800\n[96] NODE v : T800\nNODE x : T800\n") ==
+        "farm.top:3:6: error: more than 4096 processors in the network");
+  CHECK(error_of("[4000] NODE w : T800\n[97] NODE v : T800\n") ==
+        "farm.top:2:11: error: more than 4096 processors in the network");
+}
+
+TEST_CASE("error: more than 16384 processes placed", "[topology][error][limits]") {
+  CHECK(error_of(with_base("PAR i = 0 FOR 16383\n  PLACE c[i] ON a\n")) ==
+        "farm.top:7:3: error: more than 16384 processes placed");
 }
 
 TEST_CASE("error: too many expression terms evaluated", "[topology][error]") {

@@ -1,0 +1,10 @@
+# libFuzzer harnesses, built with clang by the fuzz preset (T800EMU_FUZZ=ON); the top-level
+# CMakeLists.txt adds -fsanitize=fuzzer-no-link,address,undefined to every library so the
+# fuzzer sees their coverage. Seed corpus: topologies/*.top; dictionary: topology.dict.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "T800EMU_FUZZ needs clang (cmake --preset fuzz)")
+endif()
+
+add_executable(topology_fuzz topology_fuzz.cpp)
+target_link_libraries(topology_fuzz PRIVATE t800emu_net_topology)
+target_link_options(topology_fuzz PRIVATE -fsanitize=fuzzer)

@@ -1,49 +1,152 @@
-// t800emu-bench: how fast the emulator runs, measured on purpose (not a test).
-// For each topology given (default: the embedded case study) it emulates N control periods,
-// and prints emulated periods per wall second, the ratio to real time, and peak memory.
+// t800emu-bench: how fast the emulator runs, and whether its memory stays flat, measured on
+// purpose (not a test).
+//
+//   t800emu-bench [--periods N] [TOPOLOGY...]   emulate N control periods of each topology
+//                                                (default: the embedded case study); print
+//                                                periods per wall second, the ratio to real
+//                                                time, and peak memory
+//   t800emu-bench --soak N [--every K] [TOPOLOGY] one run of N periods, stopped every K periods
+//                                                (default N/10) to print the resident memory:
+//                                                flat if nothing accumulates per period
 #include <sys/resource.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
-#include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "emulator/net/network.hpp"
 #include "emulator/net/topology.hpp"
+#include "occam_kernels/programs.hpp"
 #include "tools/app/run.hpp"
 
 using namespace t800emu;
 
-int main(int argc, char** argv) {
-  std::uint64_t periods = 200'000;
-  std::vector<std::string> files;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--periods" && i + 1 < argc) periods = std::strtoull(argv[++i], nullptr, 10);
-    else files.push_back(a);
-  }
-  if (files.empty()) files.push_back("");
+namespace {
+
+bool parse_count(const char* text, std::uint64_t& value) {
+  const std::string s(text);
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  return ec == std::errc{} && end == s.data() + s.size() && value > 0;
+}
+
+net::Topology load(const std::string& file) {
+  return file.empty() ? net::parse_topology(app::default_topology_text(), app::kDefaultTopologyName)
+                      : net::load_topology(file);
+}
+
+double megabytes(long bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
+
+// Resident set now, from /proc/self/statm (pages), and the peak so far (getrusage, KiB).
+long resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  long size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * sysconf(_SC_PAGESIZE);
+}
+long peak_resident_bytes() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss * 1024;
+}
+
+int speed(std::uint64_t periods, const std::vector<std::string>& files) {
   fmt::print("{:<34} {:>10} {:>14} {:>12} {:>11}\n", "topology", "periods", "periods/s", "x real time", "peak RSS");
   for (const auto& f : files) {
-    try {
-      const net::Topology t = f.empty() ? net::parse_topology(app::default_topology_text(), app::kDefaultTopologyName)
-                                        : net::load_topology(f);
-      app::RunOptions o;
-      o.periods = periods;
-      const auto start = std::chrono::steady_clock::now();
-      const report::RunSummary s = app::run_topology(t, o);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      rusage ru{};
-      getrusage(RUSAGE_SELF, &ru);
-      const double rate = static_cast<double>(s.periods) / wall;
-      fmt::print("{:<34} {:>10} {:>14.0f} {:>11.0f}x {:>8} MB\n", f.empty() ? "single.top (embedded)" : f, s.periods, rate,
-                 s.emulated_s / wall, ru.ru_maxrss / 1024);
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "{}: {}\n", f, e.what());
+    const net::Topology t = load(f);
+    app::RunOptions o;
+    o.periods = periods;
+    const auto start = std::chrono::steady_clock::now();
+    const report::RunSummary s = app::run_topology(t, o);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rate = static_cast<double>(s.periods) / wall;
+    fmt::print("{:<34} {:>10} {:>14.0f} {:>11.0f}x {:>8.0f} MB\n", f.empty() ? "single.top (embedded)" : f, s.periods,
+               rate, s.emulated_s / wall, megabytes(peak_resident_bytes()));
+  }
+  return 0;
+}
+
+// One network, run to successive time limits: the program, its channels and coroutine frames
+// live for the whole run, so whatever a period leaves behind adds up between the samples.
+// Settings are the defaults (REAL32, trig once, parameters as VAL) with the topology's
+// PARAM period.us, as the shipped topologies use.
+int soak(std::uint64_t periods, std::uint64_t every, const std::string& file) {
+  const net::Topology t = load(file);
+  kernels::ControlLoopConfig loop;
+  loop.periods = periods;
+  if (const net::ParamSpec* p = t.find_param("period.us")) {
+    std::uint64_t us = 0;
+    if (!parse_count(p->value.c_str(), us)) {
+      throw net::TopologyError(p->where, fmt::format("PARAM period.us: '{}' is not a whole number", p->value));
+    }
+    loop.options.period_s = static_cast<double>(us) * 1e-6;
+  }
+  net::Network network(t);
+  kernels::ControlRecord record;
+  const auto program = kernels::build_program(t, network, loop, record);
+  const auto period_ps = static_cast<std::int64_t>(loop.options.period_s * 1e12 + 0.5);
+
+  fmt::print("soak: {} - {} periods of {} us, a sample every {} periods\n",
+             file.empty() ? "single.top (embedded)" : file, periods, period_ps / 1'000'000, every);
+  fmt::print("{:>12} {:>14} {:>12} {:>14} {:>10}\n", "periods", "emulated s", "RSS", "peak RSS", "wall s");
+  const auto start = std::chrono::steady_clock::now();
+  auto sample = [&] {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fmt::print("{:>12} {:>14.3f} {:>9.1f} MB {:>11.1f} MB {:>10.1f}\n", record.periods,
+               network.kernel().now().since_start().as_s(), megabytes(resident_bytes()),
+               megabytes(peak_resident_bytes()), wall);
+    std::fflush(stdout);
+  };
+  sample();
+  for (std::uint64_t done = every;; done += every) {
+    // A little past the K-th period's start, so that period has been recorded.
+    const auto limit = sim::Time::at(sim::Duration::ps(static_cast<std::int64_t>(done) * period_ps + period_ps / 2));
+    const sim::Kernel::Outcome outcome = network.kernel().run(limit);
+    sample();
+    if (outcome == sim::Kernel::Outcome::finished) return 0;
+    if (outcome != sim::Kernel::Outcome::time_limit) {
+      fmt::print(stderr, "soak: the emulation stopped early (deadlock or stop) at {}\n", network.kernel().now());
       return 1;
     }
   }
-  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::uint64_t periods = 200'000, soak_periods = 0, every = 0;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    std::uint64_t* value = a == "--periods" ? &periods : a == "--soak" ? &soak_periods : a == "--every" ? &every : nullptr;
+    if (value) {
+      if (i + 1 >= argc || !parse_count(argv[++i], *value)) {
+        fmt::print(stderr, "t800emu-bench: {} needs a whole number above 0\n", a);
+        return 2;
+      }
+    } else {
+      files.push_back(a);
+    }
+  }
+  if (files.empty()) files.push_back("");
+  try {
+    if (soak_periods > 0) {
+      if (files.size() != 1) {
+        fmt::print(stderr, "t800emu-bench: --soak takes one topology\n");
+        return 2;
+      }
+      return soak(soak_periods, every > 0 ? every : std::max<std::uint64_t>(soak_periods / 10, 1), files[0]);
+    }
+    return speed(periods, files);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "t800emu-bench: {}\n", e.what());
+    return 1;
+  }
 }

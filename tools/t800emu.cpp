@@ -11,6 +11,7 @@
 #include <iostream>
 #include <new>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <boost/program_options.hpp>
@@ -220,7 +221,9 @@ int main(int argc, char** argv) {
       fmt::print(stderr, "{}\n", e.what());
       return kUsageError;
     } catch (const app::EmulationError& e) {
-      fmt::print(stderr, "t800emu: {}\n", e.what());
+      std::string_view message = e.what();  // may end with the list of blocked processes
+      while (!message.empty() && message.back() == '\n') message.remove_suffix(1);
+      fmt::print(stderr, "t800emu: {}\n", message);
       return kEmulationError;
     } catch (const std::bad_alloc&) {
       fmt::print(stderr, "t800emu: error: out of memory\n");

@@ -322,6 +322,8 @@ class StatementParser {
   StatementParser(const Line& line, const std::string& file, bool inside_par)
       : line_(line), file_(file), inside_par_(inside_par), tokens_(tokenize(line, file)) {}
 
+  std::size_t token_count() const { return tokens_.size(); }
+
   Statement parse() {
     const Token& first = peek();
     Statement statement{line_.number, first.column, {}};
@@ -647,6 +649,8 @@ class Parser {
     if (line->indent != 0) {
       throw_error(file_, line->number, line->indent + 1, "unexpected indentation (expected column 1)");
     }
+    block_lines_ = 0;
+    block_tokens_ = 0;
     return parse_statement(0);
   }
 
@@ -654,7 +658,18 @@ class Parser {
   Statement parse_statement(int depth) {
     const Line line = *lines_.peek();
     lines_.advance();
-    Statement statement = StatementParser(line, file_, depth > 0).parse();
+    StatementParser parser(line, file_, depth > 0);
+    Statement statement = parser.parse();
+    // A PAR is held whole until it runs: bound what a huge body can take (about 40 bytes a token).
+    if (++block_lines_ > limits::max_block_lines) {
+      throw_error(file_, line.number, line.indent + 1,
+                  fmt::format("PAR is too long (more than {} lines in one top-level PAR)", limits::max_block_lines));
+    }
+    block_tokens_ += static_cast<long>(parser.token_count());
+    if (block_tokens_ > limits::max_block_tokens) {
+      throw_error(file_, line.number, line.indent + 1,
+                  fmt::format("PAR is too long (more than {} tokens in one top-level PAR)", limits::max_block_tokens));
+    }
     if (auto* par = std::get_if<ParStmt>(&statement.body)) parse_body(line, *par, depth + 1);
     return statement;
   }
@@ -682,6 +697,8 @@ class Parser {
 
   LineReader lines_;
   const std::string& file_;
+  long block_lines_ = 0;   // in the current top-level statement
+  long block_tokens_ = 0;
 };
 
 // ------------------------------------------------------------------------------- expansion

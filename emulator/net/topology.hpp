@@ -92,6 +92,8 @@ inline constexpr long max_expanded_statements = 1'000'000;  // statements run, c
                                                             // replicated copy and array element
 inline constexpr long max_evaluated_terms = 50'000'000;     // numbers, names and operators
 inline constexpr int max_par_depth = 64;                    // nested PAR replicators
+inline constexpr long max_block_lines = 100'000;            // lines of one top-level PAR, held
+inline constexpr long max_block_tokens = 1'000'000;         // in memory whole before it runs
 inline constexpr int max_expression_depth = 64;             // nested parentheses / unary minus
 }  // namespace topology_limits
 

@@ -501,6 +501,21 @@ TEST_CASE("a network may hold up to 4096 processors and 16384 placed processes",
   CHECK(t.places.size() == topology_limits::max_places);
 }
 
+TEST_CASE("error: a PAR too long to hold", "[topology][error][limits]") {
+  // A PAR body is parsed whole before it runs; these would take hundreds of megabytes.
+  std::string lines = "PAR i = 0 FOR 0\n";  // the PAR line counts too
+  for (int i = 0; i < 99'999; ++i) lines += "  PLACE c ON a\n";
+  CHECK_NOTHROW(parse_topology(with_base(lines), "farm.top"));
+  CHECK(error_of(with_base(lines + "  PLACE c ON a\n")) ==
+        "farm.top:100006:3: error: PAR is too long (more than 100000 lines in one top-level PAR)");
+  std::string sum = "1";
+  for (int i = 0; i < 1999; ++i) sum += "+1";
+  std::string tokens = "PAR i = 0 FOR 0\n";  // 7 tokens with the end of line
+  for (int i = 0; i < 250; ++i) tokens += "  PLACE c[" + sum + "] ON a\n";  // 4006 each
+  CHECK(error_of(with_base(tokens)) ==
+        "farm.top:256:3: error: PAR is too long (more than 1000000 tokens in one top-level PAR)");
+}
+
 TEST_CASE("error: more than 4096 processors in the network", "[topology][error][limits]") {
   CHECK(error_of("[4000] NODE w : T800\n[96] NODE v : T800\nNODE x : T800\n") ==
         "farm.top:3:6: error: more than 4096 processors in the network");

@@ -21,7 +21,10 @@ if(T800EMU_SANITIZE)
 endif()
 if(T800EMU_FUZZ)
   # Coverage for libFuzzer in every library; the harnesses add -fsanitize=fuzzer (tests/fuzz).
-  set(T800EMU_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # clang 14 fails on coroutines with coverage and -fsanitize=function together ("Cannot
+  # represent a difference across sections"), so that one UBSan check is left out.
+  set(T800EMU_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=function
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_compile_options(t800emu_options INTERFACE ${T800EMU_FUZZ_FLAGS})
   target_link_options(t800emu_options INTERFACE -fsanitize=address,undefined)
 endif()

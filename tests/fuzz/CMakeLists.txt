@@ -8,3 +8,8 @@ endif()
 add_executable(topology_fuzz topology_fuzz.cpp)
 target_link_libraries(topology_fuzz PRIVATE t800emu_net_topology)
 target_link_options(topology_fuzz PRIVATE -fsanitize=fuzzer)
+
+# parse + one emulated period (slower; reaches the network builder and the programs)
+add_executable(run_fuzz run_fuzz.cpp)
+target_link_libraries(run_fuzz PRIVATE t800emu_app)
+target_link_options(run_fuzz PRIVATE -fsanitize=fuzzer)

@@ -121,6 +121,17 @@ add_test(NAME corpus.huge_file
                  ${T800EMU_BIN} run ${HUGE_FILE})
 set_tests_properties(corpus.huge_file PROPERTIES FIXTURES_REQUIRED corpus_huge_file)
 
+# One top-level PAR of 300 lines of 2000-term sums (1.2 MB): more tokens than the parser holds.
+set(LONG_PAR_FILE ${CMAKE_CURRENT_BINARY_DIR}/par_too_long.top)
+add_test(NAME corpus.make_par_too_long
+         COMMAND sh -c "sum=$(yes 1 | head -n 2000 | paste -sd+) && { echo 'NODE cpu : T800' && echo 'PAR i = 0 FOR 1' && yes \"  PLACE p[$sum] ON cpu\" | head -n 300; } >'${LONG_PAR_FILE}'")
+set_tests_properties(corpus.make_par_too_long PROPERTIES FIXTURES_SETUP corpus_par_too_long)
+add_test(NAME corpus.par_too_long
+         COMMAND ${EXPECT_EXIT} 2 -n
+                 -e "^${LONG_PAR_FILE}:252:3: error: PAR is too long \\(more than 1000000 tokens in one top-level PAR\\)$" --
+                 ${T800EMU_BIN} run ${LONG_PAR_FILE})
+set_tests_properties(corpus.par_too_long PROPERTIES FIXTURES_REQUIRED corpus_par_too_long)
+
 # ------------------------------------------------------------------ command-line values
 set(PERIODS_RANGE "\\(expected 1 \\.\\. 100000000\\)")
 corpus_cli(periods_minus_1 2 "^t800emu: error: --periods -1 is out of range ${PERIODS_RANGE}$" --periods -1)

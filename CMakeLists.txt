@@ -19,6 +19,15 @@ if(T800EMU_SANITIZE)
   target_compile_options(t800emu_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(t800emu_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(T800EMU_FUZZ)
+  # Coverage for libFuzzer in every library; the harnesses add -fsanitize=fuzzer (tests/fuzz).
+  # clang 14 fails on coroutines with coverage and -fsanitize=function together ("Cannot
+  # represent a difference across sections"), so that one UBSan check is left out.
+  set(T800EMU_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=function
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_compile_options(t800emu_options INTERFACE ${T800EMU_FUZZ_FLAGS})
+  target_link_options(t800emu_options INTERFACE -fsanitize=address,undefined)
+endif()
 
 find_package(fmt REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
@@ -31,4 +40,7 @@ add_subdirectory(tools)
 if(T800EMU_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(T800EMU_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -322,6 +322,8 @@ class StatementParser {
   StatementParser(const Line& line, const std::string& file, bool inside_par)
       : line_(line), file_(file), inside_par_(inside_par), tokens_(tokenize(line, file)) {}
 
+  std::size_t token_count() const { return tokens_.size(); }
+
   Statement parse() {
     const Token& first = peek();
     Statement statement{line_.number, first.column, {}};
@@ -647,6 +649,8 @@ class Parser {
     if (line->indent != 0) {
       throw_error(file_, line->number, line->indent + 1, "unexpected indentation (expected column 1)");
     }
+    block_lines_ = 0;
+    block_tokens_ = 0;
     return parse_statement(0);
   }
 
@@ -654,7 +658,18 @@ class Parser {
   Statement parse_statement(int depth) {
     const Line line = *lines_.peek();
     lines_.advance();
-    Statement statement = StatementParser(line, file_, depth > 0).parse();
+    StatementParser parser(line, file_, depth > 0);
+    Statement statement = parser.parse();
+    // A PAR is held whole until it runs: bound what a huge body can take (about 40 bytes a token).
+    if (++block_lines_ > limits::max_block_lines) {
+      throw_error(file_, line.number, line.indent + 1,
+                  fmt::format("PAR is too long (more than {} lines in one top-level PAR)", limits::max_block_lines));
+    }
+    block_tokens_ += static_cast<long>(parser.token_count());
+    if (block_tokens_ > limits::max_block_tokens) {
+      throw_error(file_, line.number, line.indent + 1,
+                  fmt::format("PAR is too long (more than {} tokens in one top-level PAR)", limits::max_block_tokens));
+    }
     if (auto* par = std::get_if<ParStmt>(&statement.body)) parse_body(line, *par, depth + 1);
     return statement;
   }
@@ -682,6 +697,8 @@ class Parser {
 
   LineReader lines_;
   const std::string& file_;
+  long block_lines_ = 0;   // in the current top-level statement
+  long block_tokens_ = 0;
 };
 
 // ------------------------------------------------------------------------------- expansion
@@ -858,6 +875,9 @@ class Expander {
         fail(s.line, node.wait->column, fmt::format("WAIT {} is out of range (expected 0..15)", wait));
       }
     }
+    if (static_cast<std::size_t>(count) > limits::max_nodes - topology_.nodes.size()) {
+      fail(s.line, node.column, fmt::format("more than {} processors in the network", limits::max_nodes));
+    }
     spend(count - 1, s);  // each array element counts as a statement
     node_decls_.emplace(std::string(node.name),
                         NodeDecl{topology_.nodes.size(), count, node.count.has_value(), s.line});
@@ -941,6 +961,9 @@ class Expander {
     if (const auto it = placed_at_.find(process); it != placed_at_.end()) {
       fail(s.line, place.column, fmt::format("process {} is already placed at line {}", process, it->second));
     }
+    if (topology_.places.size() >= limits::max_places) {
+      fail(s.line, s.column, fmt::format("more than {} processes placed", limits::max_places));
+    }
     placed_at_.emplace(process, s.line);
     node_has_process_[node] = true;
     topology_.places.push_back(
@@ -952,7 +975,8 @@ class Expander {
       fail(s.line, param.column, fmt::format("PARAM {} is already set at line {}", param.name, it->second));
     }
     param_at_.emplace(std::string(param.name), s.line);
-    topology_.params.push_back(ParamSpec{std::string(param.name), param.value, at(s.line, param.value_column)});
+    topology_.params.push_back(ParamSpec{std::string(param.name), param.value, at(s.line, param.value_column),
+                                         at(s.line, param.column)});
   }
 
   Topology topology_;

@@ -51,6 +51,7 @@ struct ParamSpec {
   std::string name;
   std::string value;     // as written: a number ("-1.5e3") or a word ("REAL32")
   SourceLocation where;  // the value, so its user can report a bad number there
+  SourceLocation name_where;  // the name, for "unknown PARAM"
 };
 
 struct Topology {
@@ -84,10 +85,15 @@ namespace topology_limits {
 inline constexpr std::size_t max_file_bytes = 16u * 1024u * 1024u;
 inline constexpr std::size_t max_line_bytes = 4096;
 inline constexpr long max_array_size = 4096;                // elements of one [n] NODE array
+inline constexpr std::size_t max_nodes = 4096;              // processors in the network; so at most
+                                                            // 2 * 4096 links (each end once)
+inline constexpr std::size_t max_places = 16384;            // PLACE statements after expansion
 inline constexpr long max_expanded_statements = 1'000'000;  // statements run, counting each
                                                             // replicated copy and array element
 inline constexpr long max_evaluated_terms = 50'000'000;     // numbers, names and operators
 inline constexpr int max_par_depth = 64;                    // nested PAR replicators
+inline constexpr long max_block_lines = 100'000;            // lines of one top-level PAR, held
+inline constexpr long max_block_tokens = 1'000'000;         // in memory whole before it runs
 inline constexpr int max_expression_depth = 64;             // nested parentheses / unary minus
 }  // namespace topology_limits
 

@@ -12,4 +12,5 @@ add_executable(core_tests
   scheduling_tests.cpp
   timer_tests.cpp)
 target_link_libraries(core_tests PRIVATE t800emu_net Catch2::Catch2)
-catch_discover_tests(core_tests)
+# Named "core.<test case>" so that `ctest -R core` selects this suite.
+catch_discover_tests(core_tests TEST_PREFIX "core.")

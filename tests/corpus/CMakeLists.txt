@@ -97,12 +97,6 @@ corpus_file(param_periods_negative.top 4 17 "PARAM periods = -5 is out of range 
 corpus_file(time_overflow.top 6 17
             "PARAM periods = 100000000 of 1000000 us is more emulated time than the limit of 9223372 s")
 
-# Need a change in tools/app/run.cpp (not this suite's file): a negative PARAM periods is
-# reported as "'-5' is not a whole number"; an unknown PARAM is reported at its value, not at its
-# name (ParamSpec::name_where); and periods x period.us is not checked against the int64-
-# picosecond time, so time_overflow.top overflows the time bound and stops at once with exit 1.
-# Enabled once run.cpp does these (docs/reliability.md, "Limits").
-set_tests_properties(corpus.param_periods_negative corpus.unknown_param corpus.time_overflow PROPERTIES DISABLED TRUE)
 
 # ------------------------------------------------------------------------- files and paths
 add_test(NAME corpus.nonexistent_file

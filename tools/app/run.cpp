@@ -1,5 +1,6 @@
 #include "tools/app/run.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -31,13 +32,14 @@ double parse_number(const ParamSpec& p, double lo, double hi) {
 }
 
 std::uint64_t parse_count(const ParamSpec& p, std::uint64_t lo, std::uint64_t hi) {
-  std::uint64_t v = 0;
+  // Read as signed, so that a negative count is reported as out of range, not as not a number.
+  std::int64_t v = 0;
   const char* end = p.value.data() + p.value.size();
   auto [ptr, ec] = std::from_chars(p.value.data(), end, v);
   if (ec != std::errc{} || ptr != end) {
     throw TopologyError(p.where, fmt::format("PARAM {}: '{}' is not a whole number", p.name, p.value));
   }
-  if (v < lo || v > hi) {
+  if (v < 0 || static_cast<std::uint64_t>(v) < lo || static_cast<std::uint64_t>(v) > hi) {
     throw TopologyError(p.where, fmt::format("PARAM {} = {} is out of range (expected {} .. {})", p.name, p.value, lo, hi));
   }
   return v;
@@ -74,7 +76,7 @@ Settings settings_from(const net::Topology& t, const RunOptions& o) {
       opt.compile.error_checks = parse_choice<bool>("error.checks", p.value, p.where, {{"on", true}, {"off", false}});
     } else if (p.name == "max.time.s") s.max_time_s = parse_number(p, 1e-6, 1e5);
     else if (kernels::RobotParameters probe; !kernels::set_robot_parameter(probe, p.name, 0)) {
-      throw TopologyError(p.where, fmt::format("unknown PARAM '{}'", p.name));
+      throw TopologyError(p.name_where, fmt::format("unknown PARAM '{}'", p.name));
     } else {
       kernels::set_robot_parameter(s.loop.robot, p.name, parse_number(p, kernels::robot_parameter_minimum(p.name), 1e6));
     }
@@ -89,6 +91,15 @@ Settings settings_from(const net::Topology& t, const RunOptions& o) {
       throw TopologyError({"command line"}, fmt::format("--periods {} is out of range (expected 1 .. {})", *o.periods, kMaxPeriods));
     }
     s.loop.periods = *o.periods;
+  }
+  // Emulated time is int64 picoseconds (sim/time.hpp): periods x period must fit.
+  const double limit_s = static_cast<double>(sim::Duration::max().ps()) / 1e12;
+  if (static_cast<double>(s.loop.periods) * opt.period_s > limit_s) {
+    const ParamSpec* at = t.find_param("periods");
+    throw TopologyError(o.periods || at == nullptr ? net::SourceLocation{"command line"} : at->where,
+                        fmt::format("{} = {} of {:.0f} us is more emulated time than the limit of {:.0f} s",
+                                    o.periods ? "--periods" : "PARAM periods", s.loop.periods, opt.period_s * 1e6,
+                                    std::floor(limit_s)));
   }
   if (o.precision) { precision = *o.precision; precision_at = {"command line"}; }
   if (o.trig) { trig = *o.trig; trig_at = {"command line"}; }
@@ -118,7 +129,9 @@ report::RunSummary run_topology(const net::Topology& topology, const RunOptions&
   // A run that has not finished by this emulated time is stopped: twice the periods asked for,
   // or the user's bound.
   const double bound_s = s.max_time_s > 0 ? s.max_time_s : 2.0 * static_cast<double>(s.loop.periods) * s.loop.options.period_s + 1.0;
-  const auto limit = sim::Time::at(sim::Duration::ps(static_cast<std::int64_t>(bound_s * 1e12)));
+  // Clamped to the largest time (the default bound of a run near the time limit is beyond it).
+  const double bound_ps = std::min(bound_s * 1e12, static_cast<double>(sim::Duration::max().ps()) * 0.999);
+  const auto limit = sim::Time::at(sim::Duration::ps(static_cast<std::int64_t>(bound_ps)));
   sim::Kernel::Outcome outcome;
   try {
     outcome = network.kernel().run(limit);

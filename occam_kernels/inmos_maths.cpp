@@ -31,7 +31,7 @@ const Const<float> kR0{2.601903036E-6f}, kR1{-1.980741872E-4f}, kR2{8.333025139E
     kR3{-1.666665668E-1f};
 
 // (N /\ one) = one: ldl N; ldc 1; and; eqc 1 — the truth value is left in A.
-bool odd(Workspace& ws, const Int32& n) {
+[[gnu::always_inline]] inline bool odd(Workspace& ws, const Int32& n) {
   n.load();
   ws.op(Instr::ldc, 1);
   ws.op(Instr::and_);
@@ -54,7 +54,7 @@ void non_finite(Workspace& ws, Real32& rwork, const Real32& x) {
 }
 
 // The common part of SIN and COS once XWork is reduced: clamp or polynomial.
-void primary_range(Workspace& ws, Real32& rwork, Real32& xwork, Real32& g) {
+[[gnu::always_inline]] inline void primary_range(Workspace& ws, Real32& rwork, Real32& xwork, Real32& g) {
   // IF ABS(XWork) > Nearly.PiBy2 -- trap to ensure |result| <= 1
   const bool clamp = t800::greater(ws, abs(xwork), kNearlyPiBy2);
   ws.cj(!clamp);
@@ -76,7 +76,7 @@ void primary_range(Workspace& ws, Real32& rwork, Real32& xwork, Real32& g) {
 }
 
 // IF <odd> RWork := - RWork  TRUE SKIP (the test's cj is charged here).
-void set_sign(Workspace& ws, Real32& rwork, bool is_odd) {
+[[gnu::always_inline]] inline void set_sign(Workspace& ws, Real32& rwork, bool is_odd) {
   ws.cj(!is_odd);
   if (is_odd) {
     rwork = -rwork;

@@ -629,3 +629,42 @@ TEST_CASE("a spilled operand of * is reloaded with the fused fpldnlmul", "[costs
   CHECK(m.p.pending() == (4 + 1 + 4 + 1) * cy::ldlp + (2 + 2) * cy::fpldnlsn + (4 + 1) * cy::fpldnlmulsn +
                              2 * cy::fpsub + cy::fpstnlsn + kStoreSn);
 }
+
+// The costed code charges each operator's sequence as one packed Cost (workspace.hpp). That
+// must equal charging the instructions one by one, also in external memory, where the fetch
+// count carries its remainder from one charge to the next.
+TEST_CASE("charging a sequence at once equals charging its instructions one by one", "[costs]") {
+  struct Step {
+    Instr op;
+    std::int64_t operand;
+  };
+  // an odd mix of code bytes (1 and 2, with and without prefixes) and data words
+  const std::vector<Step> steps = {{Instr::ldlp, 17},       {Instr::fpldnlsn, 0}, {Instr::ldc, 0x40},
+                                   {Instr::ldpi, 0},        {Instr::fpldnladdsn, 0}, {Instr::ldlp, 3},
+                                   {Instr::fpstnlsn, 0},    {Instr::fpchkerr, 0},  {Instr::ldc, -300},
+                                   {Instr::stl, 260},       {Instr::fpldnldb, 0},  {Instr::j, 0}};
+  for (const MemoryConfig memory : {MemoryConfig{}, MemoryConfig{true, 0}, MemoryConfig{true, 3}}) {
+    INFO("external " << memory.external << ", wait states " << memory.wait_states);
+    Machine one_by_one, at_once;
+    Workspace a(one_by_one.p, memory, {}), b(at_once.p, memory, {});
+    t800::Cost sequence{};
+    for (const Step& s : steps) {
+      a.op(s.op, s.operand);
+      sequence += t800::Cost::of(s.op, s.operand);
+    }
+    b.charge(sequence);
+    CHECK(at_once.p.pending() == one_by_one.p.pending());
+    // and again, so that the carried fetch remainder is exercised from a non-zero start
+    for (const Step& s : steps) a.op(s.op, s.operand);
+    b.charge(sequence);
+    CHECK(at_once.p.pending() == one_by_one.p.pending());
+  }
+  // on chip the packed cycles are the plain sum of the table entries and their prefixes:
+  // ldlp 17 (1 + pfix) + fpldnlsn + ldc #40 (1 + pfix) + ldpi + fpldnladdsn + ldlp 3 + fpstnlsn +
+  // fpchkerr + ldc -300 (1 + pfix + nfix: (~-300) >> 4 = 18 needs a pfix) + stl 260 (1 + 2 pfix) +
+  // fpldnldb + j
+  t800::Cost sequence{};
+  for (const Step& s : steps) sequence += t800::Cost::of(s.op, s.operand);
+  CHECK(sequence.cycles() == 2 * cy::ldlp + cy::fpldnlsn + 2 * cy::ldc + cy::ldpi + cy::fpldnladdsn + cy::fpstnlsn +
+                                 cy::fpchkerr + cy::stl + cy::fpldnldb + cyc(Instr::j) + (1 + 1 + 2 + 2) * kPrefix);
+}

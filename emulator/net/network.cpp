@@ -53,7 +53,7 @@ std::string Network::blocked_processes() const {
     const auto& w = p.wait_state();
     if (w.kind == occam::WaitState::Kind::running || w.kind == occam::WaitState::Kind::ready) return;
     out += fmt::format("  {} on {} ({} priority): waiting for {} {}\n", p.name(), where,
-                       occam::to_string(p.priority()), occam::to_string(w.kind), w.object);
+                       occam::to_string(p.priority()), occam::to_string(w.kind), w.describe());
   };
   for (const auto& cpu : processors_) {
     for (const auto* p : cpu->processes()) describe(cpu->name(), *p);

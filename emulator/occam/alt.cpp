@@ -30,7 +30,6 @@ sim::Task Alt::select(Process& p, int& chosen) {
 
   // Enable, in textual order.
   std::optional<std::uint32_t> earliest;  // the earliest enabled AFTER time
-  std::string names;                      // what the ALT waits for, in deadlock reports
   for (const auto& g : guards_) {
     if (!g.enabled) continue;
     co_await p.spend();
@@ -43,7 +42,6 @@ sim::Task Alt::select(Process& p, int& chosen) {
           p.charge(Operation::enable_channel_not_ready);
           g.channel->enable_alt(p);
         }
-        names += (names.empty() ? "" : ", ") + g.channel->name();
         break;
       case Guard::Kind::timer:
         p.charge(Operation::enable_timer);
@@ -68,13 +66,21 @@ sim::Task Alt::select(Process& p, int& chosen) {
     // A writer that arrived during these cycles has made the state Ready: no need to wait.
     if (p.alt_state() != Process::AltState::ready) {
       p.set_alt_state(Process::AltState::waiting);
+      // What the ALT waits for, in deadlock reports: its channels' names once per ALT, the
+      // timer's time each wait.
+      if (channel_names_.empty()) {
+        for (const auto& g : guards_) {
+          if (g.enabled && g.kind == Guard::Kind::input) channel_names_ += (channel_names_.empty() ? "" : ", ") + g.channel->name();
+        }
+      }
+      std::string names = earliest ? channel_names_ : std::string();
       if (earliest) {
         // The timer queue wakes the process (at once, if the time passed during taltwt).
         where.wake_at(where.time_after(p.priority(), *earliest), p);
         names += std::string(names.empty() ? "" : ", ") + "timer AFTER " + std::to_string(*earliest);
       }
       if (!timer_enabled && names.empty()) names = "no enabled guard (STOP)";
-      co_await p.block(WaitState::Kind::alt, names);
+      co_await p.block(WaitState::Kind::alt, earliest || channel_names_.empty() ? names : channel_names_);
     }
   }
   p.set_alt_state(Process::AltState::ready);

@@ -6,6 +6,7 @@
 // select() only chooses: the chosen branch then performs its own input.
 #include <cstdint>
 #include <initializer_list>
+#include <string>
 #include <vector>
 
 #include "emulator/occam/channel.hpp"
@@ -35,6 +36,7 @@ class Alt {
 
  private:
   std::vector<Guard> guards_;
+  std::string channel_names_;  // for deadlock reports, built at the first wait
 };
 
 }  // namespace t800emu::occam

@@ -17,7 +17,11 @@ inline const char* to_string(Priority p) { return p == Priority::high ? "high" :
 struct WaitState {
   enum class Kind { running, ready, channel_input, channel_output, alt, timer, par_join, link };
   Kind kind = Kind::ready;
-  std::string object;  // channel name, "timer", ...
+  std::string object;  // channel name, "timer AFTER", ...
+  bool timed = false;  // a timer wait: `after` is its time, in ticks
+  std::uint32_t after = 0;
+  // What the process waits for, as a deadlock report prints it.
+  std::string describe() const { return timed ? object + " " + std::to_string(after) : object; }
 };
 const char* to_string(WaitState::Kind k);
 
@@ -118,9 +122,18 @@ class Process {
     void await_resume() const noexcept {}
   };
   // Takes the object's name by reference: no temporaries in co_await expressions (GCC 12).
+  // The name is copied only when it changes: a process usually waits on the same few objects,
+  // and a copy of a long name is an allocation per wait.
   BlockAwaiter block(WaitState::Kind kind, const std::string& object) {
     wait_.kind = kind;
-    wait_.object = object;
+    if (wait_.object != object) wait_.object = object;
+    wait_.timed = false;
+    return {*this};
+  }
+  BlockAwaiter block_until(WaitState::Kind kind, const std::string& object, std::uint32_t after) {
+    block(kind, object);
+    wait_.timed = true;
+    wait_.after = after;
     return {*this};
   }
 

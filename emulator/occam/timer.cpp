@@ -13,8 +13,8 @@ sim::Task Timer::wait_after(Process& p, std::uint32_t t) {
   p.charge(Operation::timer_wait_block);
   co_await p.spend();
   where.wake_at(where.time_after(p.priority(), t), p);
-  const std::string what = "timer AFTER " + std::to_string(t);
-  co_await p.block(WaitState::Kind::timer, what);
+  static const std::string kWhat = "timer AFTER";
+  co_await p.block_until(WaitState::Kind::timer, kWhat, t);
 }
 
 }  // namespace t800emu::occam

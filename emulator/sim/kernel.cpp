@@ -25,9 +25,59 @@ Kernel::~Kernel() {
   }
 }
 
-void Kernel::push(Event e) {
-  queue_.push_back(e);
-  std::push_heap(queue_.begin(), queue_.end(), Later{});
+void Kernel::push(const Event& e) {
+  // now_queue_ holds events of one time only, so a FIFO of them stays in (time, sequence) order.
+  if (e.at == now_ && (now_head_ == now_queue_.size() || now_queue_.back().at == now_)) {
+    now_queue_.push_back(e);
+    return;
+  }
+  heap_push(e);
+}
+
+// Hole-based sift up and down in a 4-ary heap: fewer levels than a binary heap, and each level
+// moves one event instead of swapping two. Sequence numbers are unique, so no two events tie.
+void Kernel::heap_push(const Event& e) {
+  std::size_t i = heap_.size();
+  heap_.emplace_back();
+  while (i > 0) {
+    const std::size_t parent = (i - 1) / 4;
+    if (!before(e, heap_[parent])) break;
+    heap_[i] = heap_[parent];
+    i = parent;
+  }
+  heap_[i] = e;
+}
+
+void Kernel::heap_pop_into(Event& out) {
+  out = heap_.front();
+  const std::size_t n = heap_.size() - 1;
+  if (n == 0) {
+    heap_.pop_back();
+    return;
+  }
+  const Event last = heap_.back();
+  heap_.pop_back();
+  std::size_t i = 0;
+  for (;;) {
+    const std::size_t first = 4 * i + 1;
+    if (first >= n) break;
+    std::size_t best = first;
+    const std::size_t end = std::min(first + 4, n);
+    for (std::size_t c = first + 1; c < end; ++c) {
+      if (before(heap_[c], heap_[best])) best = c;
+    }
+    if (!before(heap_[best], last)) break;
+    heap_[i] = heap_[best];
+    i = best;
+  }
+  heap_[i] = last;
+}
+
+const Kernel::Event& Kernel::next_event() const {
+  if (now_head_ == now_queue_.size()) return heap_.front();
+  const Event& f = now_queue_[now_head_];
+  if (!heap_.empty() && before(heap_.front(), f)) return heap_.front();
+  return f;
 }
 
 void Kernel::resume_at(Time t, std::coroutine_handle<> h, Guard g) {
@@ -77,15 +127,22 @@ void Kernel::task_finished(std::size_t slot) {
 Kernel::Outcome Kernel::run(Time limit) {
   stop_requested_ = false;
   limit_ = limit;
-  while (!queue_.empty()) {
+  Event e;
+  while (pending()) {
     if (stop_requested_) return Outcome::stopped;
-    if (queue_.front().at > limit) {
+    if (next_event().at > limit) {
       limit_ = Time::max();
       return Outcome::time_limit;
     }
-    std::pop_heap(queue_.begin(), queue_.end(), Later{});
-    Event e = queue_.back();
-    queue_.pop_back();
+    if (now_head_ < now_queue_.size() && (heap_.empty() || !before(heap_.front(), now_queue_[now_head_]))) {
+      e = now_queue_[now_head_++];
+      if (now_head_ == now_queue_.size()) {
+        now_queue_.clear();
+        now_head_ = 0;
+      }
+    } else {
+      heap_pop_into(e);
+    }
     if (!e.guard.live()) continue;
     now_ = e.at;
     ++events_processed_;

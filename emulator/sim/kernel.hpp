@@ -67,7 +67,7 @@ class Kernel {
   // later than t and t is within the run's limit): a burst of CPU time with nothing to
   // interfere needs no event, and gives the same times as if it had one.
   bool try_advance(Time t) {
-    if (t > limit_ || (!queue_.empty() && queue_.front().at <= t)) return false;
+    if (t > limit_ || now_head_ < now_queue_.size() || (!heap_.empty() && heap_.front().at <= t)) return false;
     now_ = t;
     return true;
   }
@@ -99,24 +99,32 @@ class Kernel {
     std::uint64_t arg;
     Guard guard;
   };
-  struct Later {
-    bool operator()(const Event& a, const Event& b) const {
-      return a.at != b.at ? a.at > b.at : a.seq > b.seq;
-    }
-  };
+  // The kernel's total order of events: (time, sequence number).
+  static bool before(const Event& a, const Event& b) { return a.at != b.at ? a.at < b.at : a.seq < b.seq; }
   struct Spawned {
     Task::Handle handle;
     std::string name;
   };
 
-  void push(Event e);
+  void push(const Event& e);
+  void heap_push(const Event& e);
+  void heap_pop_into(Event& out);  // removes the heap's first event
+  bool pending() const { return now_head_ < now_queue_.size() || !heap_.empty(); }
+  const Event& next_event() const;  // the first event in (time, sequence) order; pending() must hold
   void task_finished(std::size_t slot);
 
   Time now_;
   Time limit_ = Time::max();
   std::uint64_t next_seq_ = 0;
   std::uint64_t events_processed_ = 0;
-  std::vector<Event> queue_;  // a binary heap ordered by Later
+  // The queue is split in two, for speed only: events scheduled for the current time while the
+  // clock stands at it go to now_queue_ (a FIFO: their sequence numbers rise, and every event
+  // in heap_ at that time was scheduled earlier, so has a lower one); all others go to heap_, a
+  // 4-ary min-heap by (time, sequence). run() always takes the first of the two fronts, so the
+  // order is exactly (time, sequence) as with one heap.
+  std::vector<Event> heap_;
+  std::vector<Event> now_queue_;
+  std::size_t now_head_ = 0;  // now_queue_'s first unprocessed event
   std::vector<Spawned> spawned_;          // a null handle marks a free slot
   std::vector<std::size_t> free_slots_;   // slots of ended tasks, reused by spawn
   std::size_t live_ = 0;

@@ -13,13 +13,60 @@
 //    awaiter; a top-level task's exception leaves Kernel::run() as a ProcessError naming it.
 //  - Coroutines take their parameters by value (or by reference to objects that outlive the
 //    run, such as processors and channels); never write a capturing lambda as a coroutine.
+#include <array>
 #include <coroutine>
+#include <cstddef>
 #include <exception>
+#include <new>
 #include <utility>
 
 namespace t800emu::sim {
 
 class Kernel;
+
+// Coroutine frames come and go at every channel operation (each awaited Task is one frame), so
+// they are recycled per size class instead of going to malloc each time: for speed only. Freed
+// frames stay on their thread's lists until the thread ends.
+class FramePool {
+ public:
+  static void* allocate(std::size_t n) {
+    if (n > kLargest) return ::operator new(n);
+    Node*& head = lists().heads[n / kGrain];
+    if (head == nullptr) return ::operator new((n / kGrain + 1) * kGrain);
+    Node* f = head;
+    head = f->next;
+    return f;
+  }
+  static void release(void* p, std::size_t n) noexcept {
+    if (n > kLargest) {
+      ::operator delete(p);
+      return;
+    }
+    Node*& head = lists().heads[n / kGrain];
+    head = ::new (p) Node{head};
+  }
+
+ private:
+  static constexpr std::size_t kGrain = 16, kLargest = 2048;
+  struct Node {
+    Node* next;
+  };
+  struct Lists {
+    std::array<Node*, kLargest / kGrain + 1> heads{};
+    Lists() = default;
+    Lists(const Lists&) = delete;
+    Lists& operator=(const Lists&) = delete;
+    ~Lists() {
+      for (Node*& h : heads) {
+        while (h != nullptr) ::operator delete(std::exchange(h, h->next));
+      }
+    }
+  };
+  static Lists& lists() {
+    thread_local Lists l;
+    return l;
+  }
+};
 
 class [[nodiscard]] Task {
  public:
@@ -37,6 +84,9 @@ class [[nodiscard]] Task {
     std::exception_ptr error;
     Kernel* owner = nullptr;  // set by Kernel::spawn for top-level tasks
     std::size_t slot = 0;     // the owner's index for this task
+
+    static void* operator new(std::size_t n) { return FramePool::allocate(n); }
+    static void operator delete(void* p, std::size_t n) noexcept { FramePool::release(p, n); }
 
     Task get_return_object() { return Task{Handle::from_promise(*this)}; }
     std::suspend_always initial_suspend() noexcept { return {}; }

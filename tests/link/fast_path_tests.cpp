@@ -373,3 +373,105 @@ TEST_CASE("a long one-way message takes a handful of kernel events in the fast p
   CHECK(fast == 6);
   WARN("one 256-byte message one way: " << detailed << " link events detailed, " << fast << " fast");
 }
+
+namespace {
+
+// Both directions of one link busy at once, as in the farm (work down one way while results
+// come up the other): each message is a 12-byte header followed by a body, the receiver inputs
+// the body only after the header (so the body's first byte is often held in the one-byte
+// buffer), a few receivers first wait in an ALT, and the two ends start within a few cycles of
+// each other so that the two streams overlap in every phase.
+std::vector<Message> farm_like_script(std::mt19937_64& rng) {
+  std::uniform_int_distribution<int> count(2, 8), body(1, 40), cycles(0, 60), coin(0, 9);
+  std::vector<Message> s;
+  const int n = count(rng);
+  for (int i = 0; i < n; ++i) {
+    const bool alt = coin(rng) == 0;
+    s.push_back(Message{12, static_cast<std::uint64_t>(cycles(rng)), static_cast<std::uint64_t>(cycles(rng)), alt});
+    // The body follows at once on both ends (out header; out body / in header; in body).
+    s.push_back(Message{static_cast<std::uint32_t>(body(rng)), 0, coin(rng) < 5 ? 0u : 5u, false});
+  }
+  return s;
+}
+
+struct TwoWay {
+  std::vector<PacketEvent> trace;
+  std::vector<Log> logs;
+  std::vector<std::uint8_t> sent_ab, sent_ba;
+  Snapshot final;
+  std::uint64_t link_events = 0;
+  sim::Kernel::Outcome outcome{};
+  Time end;
+};
+
+TwoWay run_two_way(std::uint64_t seed, bool detailed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> speed(0, 2), pri(0, 1);
+  constexpr int kSpeeds[] = {5, 10, 20};
+  sim::Kernel k;
+  Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
+  Link l(k, "A.0-B.0", kSpeeds[speed(rng)], detailed);
+  l.enable_trace();
+  Wire ab("ab"), ba("ba");
+  l.connect(Side::a, ab);
+  l.connect(Side::b, ba);
+  const std::vector<Message> sab = farm_like_script(rng), sba = farm_like_script(rng);
+  TwoWay o;
+  o.sent_ab = random_bytes(rng, sab);
+  o.sent_ba = random_bytes(rng, sba);
+  o.logs.resize(4);
+  auto priority = [&] { return pri(rng) == 0 ? Priority::high : Priority::low; };
+  occam::Transport& tab = l.transport_from(Side::a);
+  occam::Transport& tba = l.transport_from(Side::b);
+  launch(b, "in ab", [&](Process& p) { return receive_script(p, tab, ab, sab, o.logs[0]); }, priority());
+  launch(a, "in ba", [&](Process& p) { return receive_script(p, tba, ba, sba, o.logs[1]); }, priority());
+  launch(a, "out ab", [&](Process& p) { return send_script(p, tab, ab, sab, o.sent_ab, o.logs[2]); }, priority());
+  launch(b, "out ba", [&](Process& p) { return send_script(p, tba, ba, sba, o.sent_ba, o.logs[3]); }, priority());
+  Probe probe;
+  probe.kernel = &k;
+  probe.links.push_back(&l);
+  o.outcome = k.run();
+  o.end = k.now();
+  Probe::take(&probe, 0);
+  o.final = probe.taken.back();
+  o.trace = l.trace();
+  o.link_events = l.kernel_events();
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("both directions streaming at once, with held bytes and ALT receivers: the fast path gives the detailed "
+          "model's packet events and wake-ups exactly",
+          "[link][fast]") {
+  std::uint64_t detailed_events = 0, fast_events = 0, stuck = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    CAPTURE(seed);
+    const TwoWay d = run_two_way(seed, true);
+    const TwoWay f = run_two_way(seed, false);
+    // The ALT race of the random scenarios above can leave a receiver blocked, the same way in
+    // both modes.
+    REQUIRE((d.outcome == sim::Kernel::Outcome::finished || d.outcome == sim::Kernel::Outcome::idle));
+    if (d.outcome != sim::Kernel::Outcome::finished) ++stuck;
+    CHECK(f.outcome == d.outcome);
+    CHECK(f.end == d.end);
+    if (d.outcome == sim::Kernel::Outcome::finished) {
+      CHECK(d.logs[0].data == d.sent_ab);
+      CHECK(d.logs[1].data == d.sent_ba);
+      CHECK(f.logs[0].data == f.sent_ab);
+      CHECK(f.logs[1].data == f.sent_ba);
+    }
+    for (std::size_t i = 0; i < d.logs.size(); ++i) {
+      CAPTURE(i);
+      CHECK(f.logs[i].wakeups == d.logs[i].wakeups);
+    }
+    CHECK(f.trace == d.trace);
+    CHECK(f.final == d.final);
+    detailed_events += d.link_events;
+    fast_events += f.link_events;
+  }
+  CHECK(fast_events <= detailed_events);
+  CHECK(stuck < 20);
+  WARN("two-way streams: link events, detailed " << detailed_events << ", fast " << fast_events << "; " << stuck
+                                                 << " of 200 ended idle (ALT race)");
+}

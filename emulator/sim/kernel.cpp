@@ -73,13 +73,6 @@ void Kernel::heap_pop_into(Event& out) {
   heap_[i] = last;
 }
 
-const Kernel::Event& Kernel::next_event() const {
-  if (now_head_ == now_queue_.size()) return heap_.front();
-  const Event& f = now_queue_[now_head_];
-  if (!heap_.empty() && before(heap_.front(), f)) return heap_.front();
-  return f;
-}
-
 void Kernel::resume_at(Time t, std::coroutine_handle<> h, Guard g) {
   push(Event{t, next_seq_++, &resume_handle, h.address(), 0, g});
 }
@@ -130,11 +123,13 @@ Kernel::Outcome Kernel::run(Time limit) {
   Event e;
   while (pending()) {
     if (stop_requested_) return Outcome::stopped;
-    if (next_event().at > limit) {
+    const bool from_fifo =
+        now_head_ < now_queue_.size() && (heap_.empty() || !before(heap_.front(), now_queue_[now_head_]));
+    if ((from_fifo ? now_queue_[now_head_].at : heap_.front().at) > limit) {
       limit_ = Time::max();
       return Outcome::time_limit;
     }
-    if (now_head_ < now_queue_.size() && (heap_.empty() || !before(heap_.front(), now_queue_[now_head_]))) {
+    if (from_fifo) {
       e = now_queue_[now_head_++];
       if (now_head_ == now_queue_.size()) {
         now_queue_.clear();

@@ -110,7 +110,6 @@ class Kernel {
   void heap_push(const Event& e);
   void heap_pop_into(Event& out);  // removes the heap's first event
   bool pending() const { return now_head_ < now_queue_.size() || !heap_.empty(); }
-  const Event& next_event() const;  // the first event in (time, sequence) order; pending() must hold
   void task_finished(std::size_t slot);
 
   Time now_;

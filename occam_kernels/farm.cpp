@@ -237,13 +237,16 @@ sim::Task farm_master(occam::Process& p, ControlLoopConfig cfg, FarmRoutes route
     ws.op(Instr::j);
 
     const sim::Duration latency = p.now() - sampled;
+    // The loop's own instructions end this period's work (tin spends them anyway, at once).
+    co_await p.spend();
+    const sim::Duration cycle = p.now() - sampled;
     for (int level = 0; level < 4; ++level) {
       record.levels[static_cast<std::size_t>(level)].add(t[level + 1] - t[level], at[level + 1] - at[level]);
     }
     ++record.periods;
     record.latency_sum += latency;
     if (latency > record.latency_worst) record.latency_worst = latency;
-    if (latency > record.cycle_worst) record.cycle_worst = latency;
+    if (cycle > record.cycle_worst) record.cycle_worst = cycle;
     if (latency.as_s() > cfg.options.period_s) ++record.deadline_misses;
     record.add_torques(&tau, sizeof tau);
     record.last_torques = {static_cast<double>(tau.tau1), static_cast<double>(tau.tau2)};

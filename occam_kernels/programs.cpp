@@ -161,7 +161,7 @@ class FarmProgram final : public ProgramInstance {
     std::vector<std::size_t> order;
     std::vector<std::string> frontier{master->node};
     for (std::size_t head = 0; head < frontier.size(); ++head) {
-      const std::string& here = frontier[head];
+      const std::string here = frontier[head];  // a copy: push_back below may move the strings
       const int here_owner = owner.at(here);
       for (const auto& c : topology.connects) {
         const std::string* there = nullptr;

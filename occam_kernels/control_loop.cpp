@@ -49,31 +49,25 @@ sim::Task control_loop(occam::Process& p, ControlLoopConfig cfg, occam::Channel<
     const Torques<F> tau = c.torques();
     co_await actuators.out(p, tau);  // actuators ! tau1; tau2
     c.shift_history();
-    // WHILE loop: k := k + 1; test; jump back
-    ws.op(Instr::ldl, 21);
-    ws.op(Instr::adc, 1);
-    ws.op(Instr::stl, 21);
-    ws.op(Instr::ldl, 21);
-    ws.op(Instr::ldl, 22);
-    ws.op(Instr::gt);
-    ws.op(Instr::cj_not_taken);
-    ws.op(Instr::j);
+    charge_loop_end(ws, 21, 22);
 
     const sim::Duration latency = p.now() - sampled;
     // The loop's own instructions end this period's work (tin spends them anyway, at once).
     co_await p.spend();
     const sim::Duration cycle = p.now() - sampled;
-    for (int level = 0; level < 4; ++level) {
-      record.levels[level].add(t[level + 1] - t[level], at[level + 1] - at[level]);
-    }
-    ++record.periods;
-    record.latency_sum += latency;
-    if (latency > record.latency_worst) record.latency_worst = latency;
-    if (cycle > record.cycle_worst) record.cycle_worst = cycle;
-    if (latency.as_s() > cfg.options.period_s) ++record.deadline_misses;
-    record.add_torques(&tau, sizeof tau);
-    record.last_torques = {static_cast<double>(tau.tau1), static_cast<double>(tau.tau2)};
+    record.add_period(t, at, latency, cycle, cfg.options.period_s, tau);
   }
+}
+
+void charge_loop_end(t800::Workspace& ws, std::uint16_t counter_slot, std::uint16_t limit_slot) {
+  ws.op(Instr::ldl, counter_slot);
+  ws.op(Instr::adc, 1);
+  ws.op(Instr::stl, counter_slot);
+  ws.op(Instr::ldl, counter_slot);
+  ws.op(Instr::ldl, limit_slot);
+  ws.op(Instr::gt);
+  ws.op(Instr::cj_not_taken);
+  ws.op(Instr::j);
 }
 
 template <class F>

@@ -7,6 +7,7 @@
 #include "emulator/occam/channel.hpp"
 #include "emulator/sim/task.hpp"
 #include "emulator/t800/memory.hpp"
+#include "emulator/t800/workspace.hpp"
 #include "occam_kernels/control_record.hpp"
 #include "occam_kernels/controller_2dof.hpp"
 #include "occam_kernels/robot_plant.hpp"
@@ -20,6 +21,9 @@ struct ControlLoopConfig {
   std::uint64_t periods = 1000;
   t800::MemoryConfig memory;
 };
+
+// The end of the period loop as compiled (a WHILE): k := k + 1; k > n test; jump back.
+void charge_loop_end(t800::Workspace& ws, std::uint16_t counter_slot, std::uint16_t limit_slot);
 
 template <class F>
 sim::Task control_loop(occam::Process& p, ControlLoopConfig cfg, occam::Channel<Sample<F>>& sensors,

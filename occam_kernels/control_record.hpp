@@ -41,6 +41,21 @@ struct ControlRecord {
   std::array<double, 2> last_torques{0, 0};
   double worst_tracking_error = 0;  // rad, |q - q_d| over the run (planning-level quality)
 
+  // One period of a program that reads the timer around each level (ticks[0..4], at[0..4]):
+  // its level times, latency, work time (cycle) and torques.
+  template <class Torques>
+  void add_period(const std::uint32_t (&ticks)[5], const sim::Time (&at)[5], sim::Duration latency, sim::Duration cycle,
+                  double period_s, const Torques& tau) {
+    for (std::size_t level = 0; level < 4; ++level) levels[level].add(ticks[level + 1] - ticks[level], at[level + 1] - at[level]);
+    ++periods;
+    latency_sum += latency;
+    if (latency > latency_worst) latency_worst = latency;
+    if (cycle > cycle_worst) cycle_worst = cycle;
+    if (latency.as_s() > period_s) ++deadline_misses;
+    add_torques(&tau, sizeof tau);
+    last_torques = {static_cast<double>(tau.tau1), static_cast<double>(tau.tau2)};
+  }
+
   void add_torques(const void* bytes, std::size_t n) {
     const auto* b = static_cast<const unsigned char*>(bytes);
     for (std::size_t i = 0; i < n; ++i) {

@@ -227,29 +227,13 @@ sim::Task farm_master(occam::Process& p, ControlLoopConfig cfg, FarmRoutes route
     const Torques<F> tau = m.c.torques();
     co_await actuators.out(p, tau);
     m.c.shift_history();
-    ws.op(Instr::ldl, m.loop_slot + 2);
-    ws.op(Instr::adc, 1);
-    ws.op(Instr::stl, m.loop_slot + 2);
-    ws.op(Instr::ldl, m.loop_slot + 2);
-    ws.op(Instr::ldl, m.loop_slot + 1);
-    ws.op(Instr::gt);
-    ws.op(Instr::cj_not_taken);
-    ws.op(Instr::j);
+    charge_loop_end(ws, static_cast<std::uint16_t>(m.loop_slot + 2), static_cast<std::uint16_t>(m.loop_slot + 1));
 
     const sim::Duration latency = p.now() - sampled;
     // The loop's own instructions end this period's work (tin spends them anyway, at once).
     co_await p.spend();
     const sim::Duration cycle = p.now() - sampled;
-    for (int level = 0; level < 4; ++level) {
-      record.levels[static_cast<std::size_t>(level)].add(t[level + 1] - t[level], at[level + 1] - at[level]);
-    }
-    ++record.periods;
-    record.latency_sum += latency;
-    if (latency > record.latency_worst) record.latency_worst = latency;
-    if (cycle > record.cycle_worst) record.cycle_worst = cycle;
-    if (latency.as_s() > cfg.options.period_s) ++record.deadline_misses;
-    record.add_torques(&tau, sizeof tau);
-    record.last_torques = {static_cast<double>(tau.tau1), static_cast<double>(tau.tau2)};
+    record.add_period(t, at, latency, cycle, cfg.options.period_s, tau);
   }
   // Stop every worker, then take their last results: the run ends with no process blocked.
   for (std::size_t w = 0; w < m.busy.size(); ++w) {

@@ -29,15 +29,6 @@ Header unpack(const FarmPacket& b) {
   return h;
 }
 
-const OperationSpec& spec_of(Operation op, TrigPlacement trig) {
-  for (int level = 1; level <= 4; ++level) {
-    for (const auto& s : level_operations(level, trig)) {
-      if (s.op == op) return s;
-    }
-  }
-  throw std::logic_error("farm: an operation code no level has");
-}
-
 // A test of one element of a BOOL array, as the compiler emits it: ldl base; ldnl i; cj.
 void charge_element_test(t800::Workspace& ws, std::uint16_t base, std::size_t index) {
   ws.op(Instr::ldl, base);
@@ -112,7 +103,7 @@ sim::Task receive_result(occam::Process& p, Master<F>& m) {
   const Header h = unpack(m.header);
   if (h.count > 0) co_await from.in(p, m.values, static_cast<std::uint32_t>(h.count) * sizeof(F));
   if (h.op != kStop) {
-    const OperationSpec& s = spec_of(static_cast<Operation>(h.op), m.trig);
+    const OperationSpec& s = operation_spec(static_cast<Operation>(h.op), m.trig);
     for (std::size_t i = 0; i < s.result_count; ++i) {
       F v{};
       std::memcpy(&v, m.values.data() + i * sizeof(F), sizeof(F));
@@ -258,7 +249,7 @@ sim::Task farm_worker(occam::Process& p, ControlLoopConfig cfg, FarmChannel& wor
       co_return;
     }
     co_await work.in(p, values, static_cast<std::uint32_t>(h.count) * sizeof(F));
-    const OperationSpec& s = spec_of(static_cast<Operation>(h.op), cfg.options.trig);
+    const OperationSpec& s = operation_spec(static_cast<Operation>(h.op), cfg.options.trig);
     for (std::size_t i = 0; i < s.operand_count; ++i) {
       F v{};
       std::memcpy(&v, values.data() + i * sizeof(F), sizeof(F));

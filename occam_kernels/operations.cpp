@@ -1,5 +1,7 @@
 #include "occam_kernels/operations.hpp"
 
+#include <stdexcept>
+
 #include "occam_kernels/controller_2dof.hpp"
 
 namespace t800emu::kernels {
@@ -73,6 +75,24 @@ std::span<const OperationSpec> level_operations(int level, TrigPlacement trig) {
     case 4: return kLevel4;
     default: return {};
   }
+}
+
+const OperationSpec& operation_spec(Operation op, TrigPlacement trig) {
+  // Indexed once from the level tables, so a lookup per farm message is one array access.
+  struct Index {
+    std::array<const OperationSpec*, kOperations> once{}, where_written{};
+    Index() {
+      for (int level = 1; level <= 4; ++level) {
+        for (const auto& s : level_operations(level, TrigPlacement::once)) once[static_cast<std::size_t>(s.op)] = &s;
+        for (const auto& s : level_operations(level, TrigPlacement::where_written)) where_written[static_cast<std::size_t>(s.op)] = &s;
+      }
+    }
+  };
+  static const Index index;
+  const auto& table = trig == TrigPlacement::once ? index.once : index.where_written;
+  const OperationSpec* s = static_cast<std::size_t>(op) < kOperations ? table[static_cast<std::size_t>(op)] : nullptr;
+  if (s == nullptr) throw std::logic_error("an operation code no level has under this trig placement");
+  return *s;
 }
 
 const char* to_string(Variable v) {

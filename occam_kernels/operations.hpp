@@ -29,6 +29,7 @@ enum class Operation : std::uint8_t {
   e16, e17, e18, e19,                                     // level 3
   e20, e21,                                               // level 4
 };
+inline constexpr std::size_t kOperations = static_cast<std::size_t>(Operation::e21) + 1;
 const char* to_string(Operation op);
 
 inline constexpr std::size_t kMaxOperands = 5;  // (e3), (e4)
@@ -49,5 +50,7 @@ struct OperationSpec {
 // trigonometric values where written, the library calls are inside (e5), (e6), (e12), (e8)-(e11)
 // and their operands are q1, q2 instead of the cosines and sines.
 std::span<const OperationSpec> level_operations(int level, TrigPlacement trig);
+// The spec of one unit under a trig placement (the library-call units exist only with `once`).
+const OperationSpec& operation_spec(Operation op, TrigPlacement trig);
 
 }  // namespace t800emu::kernels

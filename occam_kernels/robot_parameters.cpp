@@ -25,6 +25,13 @@ bool set_robot_parameter(RobotParameters& r, std::string_view name, double value
   return false;
 }
 
+bool is_robot_parameter(std::string_view name) {
+  for (const auto& [n, f] : kFields) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
 double robot_parameter_minimum(std::string_view name) {
   // Masses, lengths, inertias and gains are physical magnitudes; only gravity may point up.
   return name == "g" ? -1e6 : 0.0;

@@ -37,6 +37,7 @@ struct RobotParameters {
 };
 
 // Sets a parameter by name ("m1", "kp2", ...); false if there is no such parameter.
+bool is_robot_parameter(std::string_view name);
 // The least value a parameter may take (masses, lengths, inertias and gains are >= 0).
 double robot_parameter_minimum(std::string_view name);
 bool set_robot_parameter(RobotParameters& r, std::string_view name, double value);

@@ -18,11 +18,8 @@ sim::Task Alt::select(Process& p, int& chosen) {
   auto& where = p.where();
   // The compiler emits talt/taltwt for an ALT with a timer guard, whatever the preconditions.
   bool timer_alt = false;
-  bool timer_enabled = false;
   for (const auto& g : guards_) {
-    if (g.kind != Guard::Kind::timer) continue;
-    timer_alt = true;
-    if (g.enabled) timer_enabled = true;
+    if (g.kind == Guard::Kind::timer) timer_alt = true;
   }
   p.charge(timer_alt ? Operation::timer_alt_start : Operation::alt_start);
   co_await p.spend();
@@ -73,14 +70,17 @@ sim::Task Alt::select(Process& p, int& chosen) {
           if (g.enabled && g.kind == Guard::Kind::input) channel_names_ += (channel_names_.empty() ? "" : ", ") + g.channel->name();
         }
       }
-      std::string names = earliest ? channel_names_ : std::string();
       if (earliest) {
         // The timer queue wakes the process (at once, if the time passed during taltwt).
         where.wake_at(where.time_after(p.priority(), *earliest), p);
-        names += std::string(names.empty() ? "" : ", ") + "timer AFTER " + std::to_string(*earliest);
+        const std::string names = channel_names_ + (channel_names_.empty() ? "" : ", ") + "timer AFTER " + std::to_string(*earliest);
+        co_await p.block(WaitState::Kind::alt, names);
+      } else if (!channel_names_.empty()) {
+        co_await p.block(WaitState::Kind::alt, channel_names_);
+      } else {
+        static const std::string kStop = "no enabled guard (STOP)";
+        co_await p.block(WaitState::Kind::alt, kStop);
       }
-      if (!timer_enabled && names.empty()) names = "no enabled guard (STOP)";
-      co_await p.block(WaitState::Kind::alt, earliest || channel_names_.empty() ? names : channel_names_);
     }
   }
   p.set_alt_state(Process::AltState::ready);

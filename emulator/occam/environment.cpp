@@ -25,10 +25,7 @@ void Environment::make_ready(Process& p) {
 }
 
 void Environment::terminate(Process& p) {
-  const std::uint32_t slot = p.slot;
-  slot_epochs_[slot] = p.wake_epoch + 1;  // voids every wake-up p left pending
-  slots_[slot].reset();
-  free_slots_.push_back(slot);
+  processes_.remove(p);
 }
 
 std::uint32_t Environment::timer(Priority) const {
@@ -50,28 +47,16 @@ void Environment::wake_at(sim::Time t, Process& p) {
 void Environment::on_wake(void* self, std::uint64_t arg) {
   auto& env = *static_cast<Environment*>(self);
   const auto slot = static_cast<std::uint32_t>(arg >> 32);
-  if (slot >= env.slots_.size() || !env.slots_[slot]) return;
-  Process& p = *env.slots_[slot];
+  Process* live = env.processes_.at(slot);
+  if (live == nullptr) return;
+  Process& p = *live;
   const auto kind = p.wait_state().kind;
   if (p.wake_epoch != static_cast<std::uint32_t>(arg)) return;
   if (kind == WaitState::Kind::timer || (kind == WaitState::Kind::alt && p.alt_guard_ready())) env.make_ready(p);
 }
 
 Process& Environment::create(std::string name, Priority pri) {
-  auto p = std::make_unique<Process>(std::move(name), pri, *this);
-  std::uint32_t slot;
-  if (!free_slots_.empty()) {
-    slot = free_slots_.back();
-    free_slots_.pop_back();
-  } else {
-    slot = static_cast<std::uint32_t>(slots_.size());
-    slots_.emplace_back();
-    slot_epochs_.push_back(0);
-  }
-  p->slot = slot;
-  p->wake_epoch = slot_epochs_[slot];
-  slots_[slot] = std::move(p);
-  return *slots_[slot];
+  return processes_.add(std::make_unique<Process>(std::move(name), pri, *this));
 }
 
 void Environment::start(Process& p, sim::Task body) {
@@ -84,12 +69,6 @@ Process& Environment::run(std::string name, sim::Task body) {
   return p;
 }
 
-std::vector<const Process*> Environment::processes() const {
-  std::vector<const Process*> out;
-  for (const auto& s : slots_) {
-    if (s) out.push_back(s.get());
-  }
-  return out;
-}
+std::vector<const Process*> Environment::processes() const { return processes_.live(); }
 
 }  // namespace t800emu::occam

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "emulator/occam/process.hpp"
+#include "emulator/occam/process_table.hpp"
 
 namespace t800emu::occam {
 
@@ -35,9 +36,7 @@ class Environment final : public Scheduler {
   static void on_wake(void* self, std::uint64_t arg);
   sim::Kernel& kernel_;
   std::string name_;
-  std::vector<std::unique_ptr<Process>> slots_;
-  std::vector<std::uint32_t> free_slots_;  // slots of ended processes, reused
-  std::vector<std::uint32_t> slot_epochs_;  // as in t800::Processor: per slot, only increasing
+  ProcessTable processes_;
 };
 
 }  // namespace t800emu::occam

@@ -18,20 +18,7 @@ Processor::Processor(sim::Kernel& k, std::string name, Clock clock, MemoryConfig
 Processor::~Processor() = default;
 
 Process& Processor::create(std::string name, Priority pri) {
-  auto p = std::make_unique<Process>(std::move(name), pri, *this);
-  std::uint32_t slot;
-  if (!free_slots_.empty()) {
-    slot = free_slots_.back();
-    free_slots_.pop_back();
-  } else {
-    slot = static_cast<std::uint32_t>(slots_.size());
-    slots_.emplace_back();
-    slot_epochs_.push_back(0);
-  }
-  p->slot = slot;
-  p->wake_epoch = slot_epochs_[slot];
-  slots_[slot] = std::move(p);
-  return *slots_[slot];
+  return processes_.add(std::make_unique<Process>(std::move(name), pri, *this));
 }
 
 void Processor::start(Process& p, sim::Task body) {
@@ -44,14 +31,7 @@ Process& Processor::run(std::string name, Priority pri, sim::Task body) {
   return p;
 }
 
-std::vector<const Process*> Processor::processes() const {
-  std::vector<const Process*> out;
-  for (const auto& s : slots_) {
-    if (s) out.push_back(s.get());
-  }
-  std::sort(out.begin(), out.end(), [](const Process* a, const Process* b) { return a->slot < b->slot; });
-  return out;
-}
+std::vector<const Process*> Processor::processes() const { return processes_.live(); }
 
 // --- the CPU ---------------------------------------------------------------------------------
 
@@ -218,11 +198,8 @@ void Processor::make_ready(Process& p) {
 }
 
 void Processor::terminate(Process& p) {
-  const std::uint32_t slot = p.slot;
   current_ = nullptr;
-  slot_epochs_[slot] = p.wake_epoch + 1;  // voids every wake-up p left pending
-  slots_[slot].reset();
-  free_slots_.push_back(slot);
+  processes_.remove(p);
   dispatch_next();
 }
 
@@ -252,8 +229,9 @@ void Processor::on_wake(void* self, std::uint64_t arg) {
   auto& cpu = *static_cast<Processor*>(self);
   const auto slot = static_cast<std::uint32_t>(arg >> 32);
   const auto epoch = static_cast<std::uint32_t>(arg);
-  if (slot >= cpu.slots_.size() || !cpu.slots_[slot]) return;
-  Process& p = *cpu.slots_[slot];
+  Process* live = cpu.processes_.at(slot);
+  if (live == nullptr) return;
+  Process& p = *live;
   const auto kind = p.wait_state().kind;
   if (p.wake_epoch != epoch) return;
   if (kind == occam::WaitState::Kind::timer || (kind == occam::WaitState::Kind::alt && p.alt_guard_ready())) {

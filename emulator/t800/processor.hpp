@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "emulator/occam/process.hpp"
+#include "emulator/occam/process_table.hpp"
 #include "emulator/sim/kernel.hpp"
 #include "emulator/t800/clock.hpp"
 #include "emulator/t800/memory.hpp"
@@ -73,11 +74,7 @@ class Processor final : public occam::Scheduler {
   Clock clock_;
   MemoryConfig memory_;
 
-  std::vector<std::unique_ptr<Process>> slots_;
-  std::vector<std::uint32_t> free_slots_;
-  // The wake epoch each slot's next process starts from: epochs increase per slot, never per
-  // process, so a wake-up left behind by an ended process can never match a later one's.
-  std::vector<std::uint32_t> slot_epochs_;
+  occam::ProcessTable processes_;
 
   Process* current_ = nullptr;      // holds the CPU (running its code, or spending a burst)
   Process* interrupted_ = nullptr;  // the low-priority process a high one preempted

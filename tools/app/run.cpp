@@ -75,7 +75,7 @@ Settings settings_from(const net::Topology& t, const RunOptions& o) {
     else if (p.name == "error.checks") {
       opt.compile.error_checks = parse_choice<bool>("error.checks", p.value, p.where, {{"on", true}, {"off", false}});
     } else if (p.name == "max.time.s") s.max_time_s = parse_number(p, 1e-6, 1e5);
-    else if (kernels::RobotParameters probe; !kernels::set_robot_parameter(probe, p.name, 0)) {
+    else if (!kernels::is_robot_parameter(p.name)) {
       throw TopologyError(p.name_where, fmt::format("unknown PARAM '{}'", p.name));
     } else {
       kernels::set_robot_parameter(s.loop.robot, p.name, parse_number(p, kernels::robot_parameter_minimum(p.name), 1e6));

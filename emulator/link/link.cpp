@@ -113,20 +113,23 @@ void Link::record(Side from, PacketEvent::Kind kind, std::uint32_t byte, std::ui
 
 // --- the fast path: runs of undisturbed bytes --------------------------------------------------
 
-void Link::schedule(sim::Time t, sim::Kernel::Callback fn, std::uint64_t arg, sim::Guard g) {
+void Link::schedule(sim::Time t, sim::Kernel::Callback fn, std::uint64_t arg, sim::Guard g, bool late) {
   if (run_.active) {
-    pending_.push_back(Pending{t, pending_seq_++, fn, arg, g});
+    pending_.push_back(Pending{t, pending_seq_++, fn, arg, g, late});
     return;
   }
   ++kernel_events_;
-  kernel_.call_at(t, fn, this, arg, g);
+  if (late) kernel_.call_late_at(t, fn, this, arg, g);
+  else kernel_.call_at(t, fn, this, arg, g);
 }
 
 // Called when from's byte s.next - 1 has just started. If the receiver is inputting and will
 // acknowledge the next `length` bytes, and the opposite wire has nothing to carry but those
-// acks (its sender idle, its receiver's buffer empty), each byte's ack starts at its ack point
-// and the next byte follows step later, until the last: only an output started by the other
-// side can change that (an input there finds nothing to acknowledge).
+// acks, each byte's ack starts at its ack point and the next byte follows step later, until the
+// last. The opposite direction carries nothing either when it is idle (its sender idle, its
+// receiver's buffer empty: only an output started there can change that) or when it is frozen
+// (its sender waits for the ack of a byte held in the one-byte buffer, which only an input
+// started there sends, on this run's wire). Both starts end the run first.
 bool Link::try_start_run(Side from) {
   if (detailed_ || run_.active || replaying_) return false;
   const std::size_t i = index(from), o = index(other(from));
@@ -135,7 +138,11 @@ bool Link::try_start_run(Side from) {
   const Wire& back = wires_[o];
   if (r.process == nullptr || wires_[i].ack_waiting) return false;
   if (back.busy || back.ack_waiting || back.data_waiting || back.arbitration_due) return false;
-  if (senders_[o].process != nullptr || receivers_[o].slot != Receiver::Slot::empty) return false;
+  const Receiver& ro = receivers_[o];
+  const bool idle = senders_[o].process == nullptr && ro.slot == Receiver::Slot::empty;
+  const bool frozen = senders_[o].process != nullptr && ro.slot == Receiver::Slot::held &&
+                      ro.process == nullptr && !ro.acknowledged;
+  if (!idle && !frozen) return false;
   const std::uint32_t first = s.next - 1;
   const std::uint32_t length = std::min(s.length - first, r.want - r.acked);
   if (length < 2) return false;
@@ -149,28 +156,38 @@ bool Link::try_start_run(Side from) {
   run_.step = std::max(ack_delay_ + turnaround_, data_time_);
   ++run_.epoch;
   ++kernel_events_;
-  kernel_.call_at(run_last_start(), &on_run_end, this, 0, sim::Guard{&run_.epoch, run_.epoch});
+  // Late, as the arbitration that would start the last byte: anything at that instant that could
+  // disturb the run has ended it before.
+  kernel_.call_late_at(run_last_start(), &on_run_end, this, 0, sim::Guard{&run_.epoch, run_.epoch});
   return true;
 }
 
 // Ends the run at now: moves the state in closed form to the start of the last byte that has
 // started, replays that byte's events up to now, in kernel order, with the detailed handlers
 // (they schedule into pending_ while the run is active), then gives the rest to the kernel.
-// Link events at one instant are order-independent (kick), so replaying those at now before the
+// A byte starts in its wire's arbitration, a late event: from an ordinary event at a byte's
+// start time, that byte has not started yet, and late events at now are left to the kernel.
+// The ordinary link events at one instant leave the same state in any order (they only post
+// packets and free wires; the late arbitration decides), so replaying those at now before the
 // caller acts gives the detailed model's state.
 void Link::materialize() {
   if (!run_.active) return;
   const sim::Time t = kernel_.now();
+  const bool instant_done = kernel_.ordinary_events_done();
   ++run_.epoch;
-  const auto k = static_cast<std::uint32_t>(
-      std::min<std::int64_t>(run_.length - 1, (t - run_.start) / run_.step));
+  std::int64_t started = (t - run_.start) / run_.step;  // bytes after the first started by t ...
+  if (!instant_done && started > 0 && run_.start + run_.step * started == t) --started;  // ... not yet
+  const auto k = static_cast<std::uint32_t>(std::min<std::int64_t>(run_.length - 1, started));
   if (k > 0) skip_to(k);
+  auto due = [&](const Pending& e) { return e.at < t || (e.at == t && (instant_done || !e.late)); };
+  auto first = [](const Pending& x, const Pending& y) {
+    return x.at != y.at ? x.at < y.at : x.late != y.late ? y.late : x.seq < y.seq;
+  };
   replaying_ = true;
   for (;;) {
     auto next = pending_.end();
     for (auto it = pending_.begin(); it != pending_.end(); ++it) {
-      if (it->at > t) continue;
-      if (next == pending_.end() || it->at < next->at || (it->at == next->at && it->seq < next->seq)) next = it;
+      if (due(*it) && (next == pending_.end() || first(*it, *next))) next = it;
     }
     if (next == pending_.end()) break;
     const Pending e = *next;
@@ -184,7 +201,8 @@ void Link::materialize() {
   std::sort(pending_.begin(), pending_.end(), [](const Pending& x, const Pending& y) { return x.seq < y.seq; });
   for (const Pending& e : pending_) {
     ++kernel_events_;
-    kernel_.call_at(e.at, e.fn, this, e.arg, e.guard);
+    if (e.late) kernel_.call_late_at(e.at, e.fn, this, e.arg, e.guard);
+    else kernel_.call_at(e.at, e.fn, this, e.arg, e.guard);
   }
   pending_.clear();
 }
@@ -220,8 +238,8 @@ void Link::skip_to(std::uint32_t k) {
   wires_[o].ack_byte = byte - 1;
   wires_[o].ack_message = s.message;
   pending_.clear();
-  pending_.push_back(Pending{ds + ack_delay_, pending_seq_++, &on_data_identified, i, {}});
-  pending_.push_back(Pending{ds + data_time_, pending_seq_++, &on_data_end, i, {}});
+  pending_.push_back(Pending{ds + ack_delay_, pending_seq_++, &on_data_identified, i, {}, false});
+  pending_.push_back(Pending{ds + data_time_, pending_seq_++, &on_data_end, i, {}, false});
 }
 
 // Byte first + k starts at start + k step; its ack runs from ack_delay_ after that for
@@ -307,6 +325,7 @@ void Link::start_output(Side from, occam::Process& p, occam::ChannelBase& c, con
 
 // Returns true if the input is already complete (its one byte was in the buffer).
 bool Link::start_input(Side from, occam::Process& p, occam::ChannelBase& c, void* dst, std::uint32_t bytes) {
+  materialize();  // the ack of a held byte shares the wire with the other direction's run
   Receiver& r = receivers_[index(from)];
   if (r.process != nullptr) {
     throw std::logic_error("two processes input on link " + name_ + " from side " + to_string(from));
@@ -390,7 +409,7 @@ void Link::kick(Side wire) {
   w.arbitration_due = true;
   w.arbitration_at = t;
   ++w.arbitration_epoch;
-  schedule(t, &on_arbitrate, index(wire), sim::Guard{&w.arbitration_epoch, w.arbitration_epoch});
+  schedule(t, &on_arbitrate, index(wire), sim::Guard{&w.arbitration_epoch, w.arbitration_epoch}, true);
 }
 
 void Link::on_arbitrate(void* self, std::uint64_t wire) {

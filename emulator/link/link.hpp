@@ -21,7 +21,8 @@
 // Modelling choices not fixed by the sources:
 //  - when an ack and a data packet are both waiting for a wire that becomes free, the ack goes
 //    first (it is what lets the other side continue); packets that become ready at the same
-//    instant compete, whatever the order of their events;
+//    instant compete, whatever the order of their events: a wire picks its packet in a late
+//    kernel event (Kernel::call_late_at), after everything else at that instant;
 //  - the turnaround applies to every data packet, counted from the last ack the sending engine
 //    received (for a message's first byte it never binds: the out instruction takes longer);
 //  - a byte that arrives with no input waiting marks the channel ready for ALT when it has fully
@@ -31,17 +32,18 @@
 //
 // Two modes, same results. Detailed: one kernel event per packet end (and one for each ack
 // decision and packet start). Fast (the default): when a byte starts, the receiver is inputting
-// for at least one more byte and the opposite direction is wholly idle, nothing but the other
-// side starting an output can change the next bytes' times, so the link keeps the packet events
-// of those bytes in its own queue and schedules one kernel event, at the start of the run's last
-// byte. There, or when the other side starts an output, or when the mode changes, it sets its
-// state in closed form to the detailed model's at the start of the latest byte, replays that
-// byte's events up to that instant with the same handlers and hands what is left to the kernel,
-// so the detailed model continues from the same state. trace(), bytes() and busy() compute a run's
-// packet edges up to the kernel's now on demand (after Kernel::run(limit) stops early, now is the
-// last event's time, which in fast mode may be earlier than the detailed model's last link event
-// before the limit; from inside an event the two agree). The Link must outlive the kernel run: pending events point
-// to it.
+// for at least one more byte and the opposite direction is idle, or frozen (its sender waiting
+// for the ack of a byte held in the one-byte buffer), nothing but the other side starting an
+// output or an input can change the next bytes' times, so the link keeps the packet events of
+// those bytes in its own queue and schedules one kernel event, at the start of the run's last
+// byte. There, or when the other side starts an output or an input, or when the mode changes,
+// it sets its state in closed form to the detailed model's at the start of the latest byte,
+// replays that byte's events up to that instant with the same handlers and hands what is left
+// to the kernel, so the detailed model continues from the same state. trace(), bytes() and
+// busy() compute a run's packet edges up to the kernel's now on demand (after
+// Kernel::run(limit) stops early, now is the last event's time, which in fast mode may be
+// earlier than the detailed model's last link event before the limit; from inside an event the
+// two agree). The Link must outlive the kernel run: pending events point to it.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -186,6 +188,7 @@ class Link {
     sim::Kernel::Callback fn;
     std::uint64_t arg;
     sim::Guard guard;
+    bool late;  // a wire's arbitration: after the instant's ordinary events (Kernel::call_late_at)
   };
 
   // A run: bytes first .. first + length - 1 of from's message, byte k starting at
@@ -216,7 +219,7 @@ class Link {
   void record(Side from, PacketEvent::Kind kind, std::uint32_t byte, std::uint64_t message);
 
   sim::Time now() const { return replaying_ ? replay_now_ : kernel_.now(); }
-  void schedule(sim::Time t, sim::Kernel::Callback fn, std::uint64_t arg, sim::Guard g = {});
+  void schedule(sim::Time t, sim::Kernel::Callback fn, std::uint64_t arg, sim::Guard g = {}, bool late = false);
   bool try_start_run(Side from);  // after start_data: hold the next bytes' events, if safe
   void materialize();             // end the run at now, replaying its events up to now
   sim::Time run_last_start() const { return run_.start + run_.step * (run_.length - 1); }

@@ -27,7 +27,8 @@ Kernel::~Kernel() {
 
 void Kernel::push(const Event& e) {
   // now_queue_ holds events of one time only, so a FIFO of them stays in (time, sequence) order.
-  if (e.at == now_ && (now_head_ == now_queue_.size() || now_queue_.back().at == now_)) {
+  // Late events go to the heap, which orders them after the FIFO's ordinary ones by sequence.
+  if (e.at == now_ && (e.seq & kLate) == 0 && (now_head_ == now_queue_.size() || now_queue_.back().at == now_)) {
     now_queue_.push_back(e);
     return;
   }
@@ -81,6 +82,10 @@ void Kernel::call_at(Time t, Callback fn, void* target, std::uint64_t arg, Guard
   push(Event{t, next_seq_++, fn, target, arg, g});
 }
 
+void Kernel::call_late_at(Time t, Callback fn, void* target, std::uint64_t arg, Guard g) {
+  push(Event{t, kLate | next_seq_++, fn, target, arg, g});
+}
+
 void Kernel::spawn(Task task, std::string name) {
   auto h = task.release();
   std::size_t slot;
@@ -119,6 +124,7 @@ void Kernel::task_finished(std::size_t slot) {
 
 Kernel::Outcome Kernel::run(Time limit) {
   stop_requested_ = false;
+  in_ordinary_event_ = false;  // a callback that threw left it set
   limit_ = limit;
   Event e;
   while (pending()) {
@@ -141,7 +147,9 @@ Kernel::Outcome Kernel::run(Time limit) {
     if (!e.guard.live()) continue;
     now_ = e.at;
     ++events_processed_;
+    in_ordinary_event_ = (e.seq & kLate) == 0;
     e.fn(e.target, e.arg);
+    in_ordinary_event_ = false;
     if (failure_) {
       auto f = std::exchange(failure_, nullptr);
       try {

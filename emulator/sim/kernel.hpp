@@ -53,6 +53,13 @@ class Kernel {
 
   void resume_at(Time t, std::coroutine_handle<> h, Guard g = {});
   void call_at(Time t, Callback fn, void* target, std::uint64_t arg = 0, Guard g = {});
+  // Like call_at, but the event runs after every call_at/resume_at event at t, whenever those
+  // were scheduled (late events at one instant run in the order they were scheduled). For
+  // decisions that must see everything that happens at an instant, whatever the order of its
+  // events: a link wire choosing between an ack and a data packet ready at the same time.
+  void call_late_at(Time t, Callback fn, void* target, std::uint64_t arg = 0, Guard g = {});
+  // true while a late event runs, and outside run(): every ordinary event at now() has run.
+  bool ordinary_events_done() const { return !in_ordinary_event_; }
 
   // Takes ownership of a top-level task; it first runs at the current time, in spawn order.
   // The frame is destroyed as soon as the task ends (its exception, if any, kept for run()), so
@@ -99,7 +106,9 @@ class Kernel {
     std::uint64_t arg;
     Guard guard;
   };
-  // The kernel's total order of events: (time, sequence number).
+  // The kernel's total order of events: (time, sequence number). A late event's sequence
+  // number has kLate set, so it comes after every ordinary event at its time.
+  static constexpr std::uint64_t kLate = std::uint64_t{1} << 63;
   static bool before(const Event& a, const Event& b) { return a.at != b.at ? a.at < b.at : a.seq < b.seq; }
   struct Spawned {
     Task::Handle handle;
@@ -116,11 +125,11 @@ class Kernel {
   Time limit_ = Time::max();
   std::uint64_t next_seq_ = 0;
   std::uint64_t events_processed_ = 0;
-  // The queue is split in two, for speed only: events scheduled for the current time while the
-  // clock stands at it go to now_queue_ (a FIFO: their sequence numbers rise, and every event
-  // in heap_ at that time was scheduled earlier, so has a lower one); all others go to heap_, a
-  // 4-ary min-heap by (time, sequence). run() always takes the first of the two fronts, so the
-  // order is exactly (time, sequence) as with one heap.
+  // The queue is split in two, for speed only: ordinary events scheduled for the current time
+  // while the clock stands at it go to now_queue_ (a FIFO: their sequence numbers rise, and
+  // every ordinary event in heap_ at that time was scheduled earlier, so has a lower one); all
+  // others, late ones included, go to heap_, a 4-ary min-heap by (time, sequence). run() always
+  // takes the first of the two fronts, so the order is exactly (time, sequence) as with one heap.
   std::vector<Event> heap_;
   std::vector<Event> now_queue_;
   std::size_t now_head_ = 0;  // now_queue_'s first unprocessed event
@@ -130,6 +139,7 @@ class Kernel {
   std::exception_ptr failure_;
   std::string failed_name_;
   bool stop_requested_ = false;
+  bool in_ordinary_event_ = false;
 };
 
 }  // namespace t800emu::sim

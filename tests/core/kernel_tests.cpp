@@ -221,6 +221,28 @@ TEST_CASE("an event scheduled for the current time runs after the events already
   CHECK(r.seen[2].second == at_us(3));
 }
 
+// Records whether every ordinary event at now had run (the late phase), as arg 1000 + flag.
+void record_phase(void* target, std::uint64_t arg) {
+  auto& r = *static_cast<Recorder*>(target);
+  record(target, arg);
+  r.seen.emplace_back(1000 + (r.kernel->ordinary_events_done() ? 1 : 0), r.kernel->now());
+}
+
+TEST_CASE("a late event runs after every ordinary event at its time, even one scheduled after it", "[kernel]") {
+  Kernel k;
+  Recorder r{&k, {}};
+  k.call_late_at(at_us(3), &record_phase, &r, 1);
+  k.call_late_at(at_us(2), &record, &r, 2);
+  k.call_at(at_us(3), &record_and_schedule_now, &r, 3);  // schedules 100 for 3 us, after 1
+  k.call_late_at(at_us(3), &record, &r, 4);
+  k.call_at(at_us(3), &record_phase, &r, 5);
+  CHECK(k.run() == Kernel::Outcome::finished);
+  // At 3 us: the ordinary 3, 5 and 100 (FIFO after 5), then the late 1 and 4 in the order they
+  // were scheduled.
+  CHECK(args_of(r) == std::vector<std::uint64_t>{2, 3, 5, 1000, 100, 1, 1001, 4});
+  CHECK(k.ordinary_events_done());  // outside run()
+}
+
 TEST_CASE("bumping a guard's counter cancels the events it guards", "[kernel]") {
   Kernel k;
   Recorder r{&k, {}};

@@ -475,3 +475,78 @@ TEST_CASE("both directions streaming at once, with held bytes and ALT receivers:
   WARN("two-way streams: link events, detailed " << detailed_events << ", fast " << fast_events << "; " << stuck
                                                  << " of 200 ended idle (ALT race)");
 }
+
+// A run while the opposite direction is frozen, and the tie that ends it. B outputs 2 bytes to
+// A, whose receiving process inputs late, so B's first byte waits in A's one-byte buffer and
+// B's sender waits for its ack. Meanwhile A outputs 64 bytes to B, whose receiver is inputting:
+// wire B carries only the acks of A's bytes, so A's bytes go one way, a byte every 23 h (11 h to
+// the ack's start, 12 h turnaround), and the fast path takes them as one run. A's receiver
+// executes its input exactly when A's byte 16 is ready (start + 16 * 23 h = 184 cycles of
+// 50 ns after its out): the input's ack of B's held byte and A's data packet are ready for wire A
+// at the same instant, and the ack goes first (link.hpp), whatever the order of the events that
+// made them ready: ack 4 h, then byte 16 starts. Same in both modes, with fewer events fast.
+TEST_CASE("a run while the opposite direction is frozen by a held byte ends exactly at the input that acknowledges "
+          "it, the ack winning the tie",
+          "[link][fast]") {
+  struct Result {
+    std::vector<PacketEvent> trace;
+    Time a_sent, b_sent, a_received, b_received;
+    Bytes<2> at_a{};
+    Bytes<64> at_b{};
+    std::uint64_t link_events = 0;
+    Time a_out;  // when A's out instruction ends: its first byte starts
+  };
+  auto run = [](bool detailed) {
+    sim::Kernel k;
+    Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
+    Link l(k, "A.0-B.0", 20, detailed);
+    l.enable_trace();
+    Channel<Bytes<64>> ab("ab");
+    Channel<Bytes<2>> ba("ba");
+    l.connect(Side::a, ab);
+    l.connect(Side::b, ba);
+    Result r;
+    // A's sender (high) computes 40 cycles, so B's byte is held before A's first byte starts;
+    // A's receiver (low) gets the CPU when the sender blocks in its out, and computes until its
+    // in instruction ends 184 cycles later.
+    const std::uint64_t delay = 40, to_tie = 184 - a.cycles(Operation::input, 2);
+    r.a_out = Time::at(a.clock().cycles(delay) + cost(a, Operation::output, 64));
+    launch(b, "out ba", [&](Process& p) { return output_once(p, ba, pattern<2>(3), r.b_sent); }, Priority::high);
+    launch(b, "in ab", [&](Process& p) { return input_once(p, ab, r.at_b, r.b_received); });
+    launch(a, "out ab", [&](Process& p) { return output_once(p, ab, pattern<64>(), r.a_sent, delay); }, Priority::high);
+    launch(a, "in ba", [&](Process& p) { return input_once(p, ba, r.at_a, r.a_received, to_tie); });
+    REQUIRE(k.run() == sim::Kernel::Outcome::finished);
+    r.trace = l.trace();
+    r.link_events = l.kernel_events();
+    return r;
+  };
+  const Result d = run(true), f = run(false);
+  for (const Result* r : {&d, &f}) {
+    CHECK(r->at_a == pattern<2>(3));
+    CHECK(r->at_b == pattern<64>());
+  }
+  CHECK(f.trace == d.trace);
+  CHECK(f.a_received == d.a_received);
+  CHECK(f.b_sent == d.b_sent);
+  CHECK(f.a_sent == d.a_sent);
+  CHECK(f.b_received == d.b_received);
+  CHECK(f.link_events * 4 < d.link_events);
+
+  sim::Kernel k;
+  const Link ref(k, "ref", 20);
+  auto starts = [&](Side from, Kind kind) {
+    std::vector<Time> out;
+    for (const PacketEvent& e : f.trace) {
+      if (e.from == from && e.kind == kind) out.push_back(e.at);
+    }
+    return out;
+  };
+  const std::vector<Time> a_data = starts(Side::a, Kind::data_start), b_acked = starts(Side::b, Kind::ack_start);
+  REQUIRE(a_data.size() == 64);
+  REQUIRE(b_acked.size() == 2);
+  CHECK(a_data[0] == f.a_out);
+  for (std::size_t i = 1; i <= 15; ++i) CHECK(a_data[i] == f.a_out + half_bits(ref, 23) * static_cast<std::int64_t>(i));
+  const Time tie = f.a_out + half_bits(ref, 23) * 16;
+  CHECK(b_acked[0] == tie);                        // the held byte's ack first ...
+  CHECK(a_data[16] == tie + half_bits(ref, 4));   // ... then A's byte 16, once the ack has ended
+}

@@ -396,11 +396,18 @@ bool Link::deliver(Side from) {
   return true;
 }
 
-// The wire, if free, picks its next packet by an event at the earliest time one is ready, so
-// that everything that becomes ready at that instant competes (acks first).
+// The wire, if free, picks its next packet by a late event at the earliest time one is ready,
+// so that everything that becomes ready at that instant competes (acks first). An ack ready now
+// on a free wire needs no such event: it would win any tie, so it starts at once.
 void Link::kick(Side wire) {
   Wire& w = wires_[index(wire)];
   if (w.busy || (!w.ack_waiting && !w.data_waiting)) return;
+  if (w.ack_waiting && w.ack_ready <= now()) {
+    w.arbitration_due = false;
+    ++w.arbitration_epoch;  // an arbitration already due would find the wire taken
+    start_ack(wire);
+    return;
+  }
   sim::Time t = sim::Time::max();
   if (w.ack_waiting) t = std::min(t, w.ack_ready);
   if (w.data_waiting) t = std::min(t, w.data_ready);

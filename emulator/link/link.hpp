@@ -31,7 +31,7 @@
 //    of the messages output; bytes are copied with memcpy (payloads are trivially copyable).
 //
 // Two modes, same results. Detailed: one kernel event per packet end (and one for each ack
-// decision and packet start). Fast (the default): when a byte starts, the receiver is inputting
+// point and data packet start; an ack that finds its wire free starts at its ack point). Fast (the default): when a byte starts, the receiver is inputting
 // for at least one more byte and the opposite direction is idle, or frozen (its sender waiting
 // for the ack of a byte held in the one-byte buffer), nothing but the other side starting an
 // output or an input can change the next bytes' times, so the link keeps the packet events of

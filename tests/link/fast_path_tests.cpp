@@ -347,12 +347,13 @@ TEST_CASE("switching to the detailed model in the middle of a run continues it e
   }
 }
 
-TEST_CASE("a long one-way message takes a handful of kernel events in the fast path, five a byte in the detailed "
+TEST_CASE("a long one-way message takes a handful of kernel events in the fast path, four a byte in the detailed "
           "model",
           "[link][fast]") {
-  // Detailed, per byte: the data start (arbitration), the ack point, the ack start
-  // (arbitration), the ack end and the data end: 5 events. Fast: the first byte's start, the
-  // run's event at the last byte's start, and the last byte's other four: 6 events a message.
+  // Detailed, per byte: the data start (arbitration), the ack point (where the ack starts at
+  // once, the wire back being free), the ack end and the data end: 4 events. Fast: the first
+  // byte's start, the run's event at the last byte's start, and the last byte's other three: 5
+  // events a message.
   constexpr std::uint32_t n = 256;
   auto events = [&](bool detailed) {
     sim::Kernel k;
@@ -369,8 +370,8 @@ TEST_CASE("a long one-way message takes a handful of kernel events in the fast p
     return l.kernel_events();
   };
   const std::uint64_t detailed = events(true), fast = events(false);
-  CHECK(detailed == 5 * n);
-  CHECK(fast == 6);
+  CHECK(detailed == 4 * n);
+  CHECK(fast == 5);
   WARN("one 256-byte message one way: " << detailed << " link events detailed, " << fast << " fast");
 }
 

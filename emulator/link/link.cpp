@@ -107,8 +107,32 @@ void Link::set_detailed(bool on) {
   detailed_ = on;
 }
 
+namespace {
+// The trace's order: by time, and the edges of one instant in a fixed order (packets ending
+// before packets starting, then side a before b), whatever the order of the events that made
+// them: both modes then list the same edges the same way.
+int rank(PacketEvent::Kind k) {
+  switch (k) {
+    case PacketEvent::Kind::data_end: return 0;
+    case PacketEvent::Kind::ack_end: return 1;
+    case PacketEvent::Kind::ack_start: return 2;
+    case PacketEvent::Kind::data_start: return 3;
+  }
+  return 4;
+}
+bool edge_before(const PacketEvent& x, const PacketEvent& y) {
+  if (x.at != y.at) return x.at < y.at;
+  if (rank(x.kind) != rank(y.kind)) return rank(x.kind) < rank(y.kind);
+  return x.from < y.from;
+}
+}  // namespace
+
 void Link::record(Side from, PacketEvent::Kind kind, std::uint32_t byte, std::uint64_t message) {
-  if (tracing_) trace_.push_back(PacketEvent{now(), from, kind, byte, message});
+  if (!tracing_) return;
+  const PacketEvent e{now(), from, kind, byte, message};
+  auto at = trace_.end();
+  while (at != trace_.begin() && edge_before(e, *(at - 1))) --at;
+  trace_.insert(at, e);
 }
 
 // --- the fast path: runs of undisturbed bytes --------------------------------------------------
@@ -225,6 +249,7 @@ void Link::skip_to(std::uint32_t k) {
   r.acked += k;
   r.slot = Receiver::Slot::arriving;
   r.identified = false;
+  r.identify_at = ds + ack_delay_;
   r.acknowledged = false;
   std::memcpy(&r.value, s.src + byte, 1);
   r.byte = byte;
@@ -263,8 +288,13 @@ void Link::run_edges(std::vector<PacketEvent>& out, sim::Time t) const {
       if (e.at <= t) out.push_back(e);
     }
   }
-  std::stable_sort(out.begin() + static_cast<std::ptrdiff_t>(from), out.end(),
-                   [](const PacketEvent& x, const PacketEvent& y) { return x.at < y.at; });
+  if (from == out.size()) return;
+  // The run's edges may share an instant with the last ones recorded before.
+  const sim::Time earliest = std::min_element(out.begin() + static_cast<std::ptrdiff_t>(from), out.end(),
+                                              edge_before)->at;
+  auto tail = std::lower_bound(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(from), earliest,
+                               [](const PacketEvent& e, sim::Time t) { return e.at < t; });
+  std::sort(tail, out.end(), edge_before);
 }
 
 namespace {
@@ -408,6 +438,13 @@ void Link::kick(Side wire) {
     start_ack(wire);
     return;
   }
+  if (!w.ack_waiting && w.data_ready <= now() && !ack_may_start_now(wire)) {
+    // Nothing can compete with this data packet at this instant.
+    w.arbitration_due = false;
+    ++w.arbitration_epoch;
+    start_data(wire);
+    return;
+  }
   sim::Time t = sim::Time::max();
   if (w.ack_waiting) t = std::min(t, w.ack_ready);
   if (w.data_waiting) t = std::min(t, w.data_ready);
@@ -417,6 +454,15 @@ void Link::kick(Side wire) {
   w.arbitration_at = t;
   ++w.arbitration_epoch;
   schedule(t, &on_arbitrate, index(wire), sim::Guard{&w.arbitration_epoch, w.arbitration_epoch}, true);
+}
+
+// Whether an ack for the other direction's byte could still become ready on this wire at this
+// instant: its ack point is now, or it has passed (or the byte is held) and an input executing
+// now would acknowledge it.
+bool Link::ack_may_start_now(Side wire) const {
+  const Receiver& r = receivers_[index(other(wire))];
+  if (r.slot == Receiver::Slot::empty || r.acknowledged) return false;
+  return r.slot == Receiver::Slot::held || r.identified || r.identify_at <= now();
 }
 
 void Link::on_arbitrate(void* self, std::uint64_t wire) {
@@ -445,6 +491,7 @@ void Link::start_data(Side from) {
   std::memcpy(&r.value, s.src + byte, 1);
   r.slot = Receiver::Slot::arriving;
   r.identified = false;
+  r.identify_at = now() + ack_delay_;
   r.acknowledged = false;
   r.byte = byte;
   r.message = s.message;

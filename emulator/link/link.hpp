@@ -106,7 +106,8 @@ class Link {
   std::uint64_t messages(Side from) const;  // outputs completed (last ack received)
   sim::Duration busy(Side from) const;      // time the wire was occupied: its data + acks back
 
-  // Packet edges in time order, recorded while enabled (off by default). The reference is
+  // Packet edges in time order (one instant's edges ends first, then side a before b), recorded
+  // while enabled (off by default). The reference is
   // valid until the next call of a non-const member or of trace().
   void enable_trace(bool on = true);
   const std::vector<PacketEvent>& trace() const;
@@ -174,6 +175,7 @@ class Link {
     std::uint32_t want = 0, got = 0, acked = 0;
     enum class Slot : std::uint8_t { empty, arriving, held } slot = Slot::empty;
     bool identified = false;    // the data packet's ack point has passed
+    sim::Time identify_at;      // the arriving byte's ack point
     bool acknowledged = false;  // its ack has been sent (or is waiting for the wire)
     unsigned char value = 0;
     std::uint32_t byte = 0;
@@ -214,6 +216,7 @@ class Link {
   void try_acknowledge(Side from);
   bool deliver(Side from);
   void kick(Side wire);
+  bool ack_may_start_now(Side wire) const;
   void start_data(Side from);
   void start_ack(Side wire);
   void record(Side from, PacketEvent::Kind kind, std::uint32_t byte, std::uint64_t message);

@@ -351,9 +351,9 @@ TEST_CASE("a long one-way message takes a handful of kernel events in the fast p
           "model",
           "[link][fast]") {
   // Detailed, per byte: the data start (arbitration), the ack point (where the ack starts at
-  // once, the wire back being free), the ack end and the data end: 4 events. Fast: the first
-  // byte's start, the run's event at the last byte's start, and the last byte's other three: 5
-  // events a message.
+  // once, the wire back being free), the ack end and the data end: 4 events, less the first
+  // byte's start, which nothing can contest (the out starts it at once). Fast: the run's event
+  // at the last byte's start, and the last byte's other three: 4 events a message.
   constexpr std::uint32_t n = 256;
   auto events = [&](bool detailed) {
     sim::Kernel k;
@@ -370,8 +370,8 @@ TEST_CASE("a long one-way message takes a handful of kernel events in the fast p
     return l.kernel_events();
   };
   const std::uint64_t detailed = events(true), fast = events(false);
-  CHECK(detailed == 4 * n);
-  CHECK(fast == 5);
+  CHECK(detailed == 4 * n - 1);
+  CHECK(fast == 4);
   WARN("one 256-byte message one way: " << detailed << " link events detailed, " << fast << " fast");
 }
 

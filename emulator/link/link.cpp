@@ -180,9 +180,9 @@ bool Link::try_start_run(Side from) {
   run_.step = std::max(ack_delay_ + turnaround_, data_time_);
   ++run_.epoch;
   ++kernel_events_;
-  // Late, as the arbitration that would start the last byte: anything at that instant that could
-  // disturb the run has ended it before.
-  kernel_.call_late_at(run_last_start(), &on_run_end, this, 0, sim::Guard{&run_.epoch, run_.epoch});
+  // At the last byte's ack point, where the detailed model has its next event: the replay then
+  // starts that byte's ack.
+  kernel_.call_at(run_last_start() + ack_delay_, &on_run_end, this, 0, sim::Guard{&run_.epoch, run_.epoch});
   return true;
 }
 

@@ -35,8 +35,8 @@
 // for at least one more byte and the opposite direction is idle, or frozen (its sender waiting
 // for the ack of a byte held in the one-byte buffer), nothing but the other side starting an
 // output or an input can change the next bytes' times, so the link keeps the packet events of
-// those bytes in its own queue and schedules one kernel event, at the start of the run's last
-// byte. There, or when the other side starts an output or an input, or when the mode changes,
+// those bytes in its own queue and schedules one kernel event, at the ack point of the run's
+// last byte. There, or when the other side starts an output or an input, or when the mode changes,
 // it sets its state in closed form to the detailed model's at the start of the latest byte,
 // replays that byte's events up to that instant with the same handlers and hands what is left
 // to the kernel, so the detailed model continues from the same state. trace(), bytes() and
@@ -194,8 +194,8 @@ class Link {
   };
 
   // A run: bytes first .. first + length - 1 of from's message, byte k starting at
-  // start + k * step, all but the last held in pending_ (the last is started by the run's kernel
-  // event at its start).
+  // start + k * step, their events held in pending_ (in closed form but for the latest byte's)
+  // until the run's kernel event at the last byte's ack point.
   struct Run {
     bool active = false;
     Side from = Side::a;

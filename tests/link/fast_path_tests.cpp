@@ -353,7 +353,8 @@ TEST_CASE("a long one-way message takes a handful of kernel events in the fast p
   // Detailed, per byte: the data start (arbitration), the ack point (where the ack starts at
   // once, the wire back being free), the ack end and the data end: 4 events, less the first
   // byte's start, which nothing can contest (the out starts it at once). Fast: the run's event
-  // at the last byte's start, and the last byte's other three: 4 events a message.
+  // at the last byte's ack point (the replay starts its ack), its ack end and its data end: 3
+  // events a message.
   constexpr std::uint32_t n = 256;
   auto events = [&](bool detailed) {
     sim::Kernel k;
@@ -371,7 +372,7 @@ TEST_CASE("a long one-way message takes a handful of kernel events in the fast p
   };
   const std::uint64_t detailed = events(true), fast = events(false);
   CHECK(detailed == 4 * n - 1);
-  CHECK(fast == 4);
+  CHECK(fast == 3);
   WARN("one 256-byte message one way: " << detailed << " link events detailed, " << fast << " fast");
 }
 

@@ -318,8 +318,14 @@ std::uint64_t Link::run_acks_ended() const {
 Link::Direction::Direction(Link& link, Side from)
     : link_(link),
       from_(from),
-      output_wait_(link.name_ + " " + to_string(from) + "->" + to_string(other(from)) + " output"),
-      input_wait_(link.name_ + " " + to_string(from) + "->" + to_string(other(from)) + " input") {}
+      route_(" over link " + link.name_ + " (" + to_string(from) + "->" + to_string(other(from)) + ")") {}
+
+const std::string& Link::Direction::wait_name(const occam::ChannelBase& c) {
+  for (const auto& [channel, name] : wait_names_) {
+    if (channel == &c) return name;
+  }
+  return wait_names_.emplace_back(&c, c.name() + route_).second;
+}
 
 // out on a link channel: the CPU executes the instruction, then the link engine takes over and
 // the process is descheduled until the last byte's ack (t800-timing.md §6, "Link engine").
@@ -328,7 +334,7 @@ sim::Task Link::Direction::output(occam::Process& p, occam::ChannelBase& c, cons
   co_await p.spend();
   if (bytes == 0) co_return;
   link_.start_output(from_, p, c, src, bytes);
-  co_await p.block(occam::WaitState::Kind::link, output_wait_);
+  co_await p.block(occam::WaitState::Kind::channel_output, wait_name(c));
 }
 
 sim::Task Link::Direction::input(occam::Process& p, occam::ChannelBase& c, void* dst, std::uint32_t bytes) {
@@ -336,7 +342,7 @@ sim::Task Link::Direction::input(occam::Process& p, occam::ChannelBase& c, void*
   co_await p.spend();
   if (bytes == 0) co_return;
   if (link_.start_input(from_, p, c, dst, bytes)) co_return;  // a one-byte message was buffered
-  co_await p.block(occam::WaitState::Kind::link, input_wait_);
+  co_await p.block(occam::WaitState::Kind::channel_input, wait_name(c));
 }
 
 void Link::start_output(Side from, occam::Process& p, occam::ChannelBase& c, const void* src, std::uint32_t bytes) {

@@ -47,6 +47,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "emulator/occam/channel.hpp"
@@ -130,10 +131,13 @@ class Link {
     sim::Task input(occam::Process& p, occam::ChannelBase& c, void* dst, std::uint32_t bytes) override;
 
    private:
+    // What a process blocked on channel c waits for, in deadlock reports: the channel, then the
+    // link direction. Built once per channel (a direction carries one or a few).
+    const std::string& wait_name(const occam::ChannelBase& c);
     Link& link_;
     Side from_;
-    std::string output_wait_;  // what a blocked process waits for, in deadlock reports
-    std::string input_wait_;
+    std::string route_;  // " over link <name> (a->b)"
+    std::vector<std::pair<const occam::ChannelBase*, std::string>> wait_names_;
   };
 
   // The wire driven by one side: at most one data packet (its own) and one ack (for the other

@@ -11,7 +11,6 @@ const char* to_string(WaitState::Kind k) {
     case WaitState::Kind::alt: return "ALT on";
     case WaitState::Kind::timer: return "timer";
     case WaitState::Kind::par_join: return "end of PAR";
-    case WaitState::Kind::link: return "link";
   }
   return "?";
 }

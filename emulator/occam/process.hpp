@@ -15,9 +15,9 @@ inline const char* to_string(Priority p) { return p == Priority::high ? "high" :
 
 // What a blocked process is waiting for; named in deadlock reports.
 struct WaitState {
-  enum class Kind { running, ready, channel_input, channel_output, alt, timer, par_join, link };
+  enum class Kind { running, ready, channel_input, channel_output, alt, timer, par_join };
   Kind kind = Kind::ready;
-  std::string object;  // channel name, "timer AFTER", ...
+  std::string object;  // channel name (and link), "AFTER" for a timer, ...
   bool timed = false;  // a timer wait: `after` is its time, in ticks
   std::uint32_t after = 0;
   // What the process waits for, as a deadlock report prints it.

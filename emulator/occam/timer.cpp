@@ -13,7 +13,7 @@ sim::Task Timer::wait_after(Process& p, std::uint32_t t) {
   p.charge(Operation::timer_wait_block);
   co_await p.spend();
   where.wake_at(where.time_after(p.priority(), t), p);
-  static const std::string kWhat = "timer AFTER";
+  static const std::string kWhat = "AFTER";  // reported as "timer AFTER t"
   co_await p.block_until(WaitState::Kind::timer, kWhat, t);
 }
 

@@ -45,10 +45,11 @@ Topology two_nodes_and_a_link() {
   return t;
 }
 
-void require_waiting_on_link(const Process& p, const std::string& direction) {
+// An input over a link is reported as an input from the channel, with the link direction.
+void require_waiting_on_link(const Process& p, const std::string& channel_and_link) {
   CAPTURE(p.name());
-  CHECK(p.wait_state().kind == WaitState::Kind::link);
-  CHECK(p.wait_state().object == direction);
+  CHECK(p.wait_state().kind == WaitState::Kind::channel_input);
+  CHECK(p.wait_state().object == channel_and_link);
 }
 
 void require_waiting_for_input(const Process& p, const std::string& channel) {
@@ -164,14 +165,14 @@ TEST_CASE("a process inputting over a link from a processor where nobody outputs
   CHECK(received == at_us(-1));
   // The reader's in (25 cycles) hands the input to b's link engine and deschedules at 1.25 us;
   // no byte ever comes, so no link event: the run ends when the worker does, at 20 000 cycles.
-  require_waiting_on_link(r, "a.link0 <-> b.link1 a->b input");
+  require_waiting_on_link(r, "orphan over link a.link0 <-> b.link1 (a->b)");
   CHECK(worked == at_cycles20(20'000));
   CHECK(net.kernel().now() == worked);
   CHECK(a.processes().empty());
   REQUIRE(b.processes().size() == 1);
   CHECK(b.processes().front() == &r);
   CHECK(net.connections().front().link->bytes(t800emu::link::Side::a) == 0);
-  CHECK(net.blocked_processes() == "  reader on b (high priority): waiting for link a.link0 <-> b.link1 a->b input\n");
+  CHECK(net.blocked_processes() == "  reader on b (high priority): waiting for input from channel orphan over link a.link0 <-> b.link1 (a->b)\n");
 }
 
 TEST_CASE("two processes on linked processors, each inputting from the other first, deadlock on the link", "[deadlock][link]") {
@@ -188,11 +189,11 @@ TEST_CASE("two processes on linked processors, each inputting from the other fir
   b.start(p2, relay(p2, ab, ba));
   CHECK(net.kernel().run() == Kernel::Outcome::idle);
   CHECK(net.kernel().unfinished() == 2);
-  require_waiting_on_link(p1, "a.link0 <-> b.link1 b->a input");
-  require_waiting_on_link(p2, "a.link0 <-> b.link1 a->b input");
+  require_waiting_on_link(p1, "ba over link a.link0 <-> b.link1 (b->a)");
+  require_waiting_on_link(p2, "ab over link a.link0 <-> b.link1 (a->b)");
   // Both deschedule after their in (25 cycles = 1.25 us); no byte moves on either wire.
   CHECK(net.kernel().now() == at_cycles20(costs::in_word()));
   CHECK(net.blocked_processes() ==
-        "  p1 on a (low priority): waiting for link a.link0 <-> b.link1 b->a input\n"
-        "  p2 on b (high priority): waiting for link a.link0 <-> b.link1 a->b input\n");
+        "  p1 on a (low priority): waiting for input from channel ba over link a.link0 <-> b.link1 (b->a)\n"
+        "  p2 on b (high priority): waiting for input from channel ab over link a.link0 <-> b.link1 (a->b)\n");
 }

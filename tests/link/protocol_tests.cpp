@@ -473,8 +473,8 @@ TEST_CASE("a blocked link process is named in the deadlock report's wait state",
   // Nobody inputs: byte 0 is held unacknowledged, so the sender waits for ever.
   Process& out = launch(a, "out", [&](Process& p) { return output_once(p, c, pattern<2>(), sent); });
   REQUIRE(k.run() == sim::Kernel::Outcome::idle);
-  CHECK(out.wait_state().kind == occam::WaitState::Kind::link);
-  CHECK(out.wait_state().object == "L a->b output");
+  CHECK(out.wait_state().kind == occam::WaitState::Kind::channel_output);
+  CHECK(out.wait_state().object == "c over link L (a->b)");
   CHECK(l.bytes(Side::a) == 1);
 }
 

@@ -95,9 +95,9 @@ TEST_CASE("a cycle of three processes on three transputers joined by links", "[n
       "PAR i = 0 FOR 3\n  PLACE stage[i] ON p[i]\n",
       programs);
   CHECK_THAT(r, Catch::StartsWith("deadlock at "));
-  CHECK_THAT(r, Catch::Contains("stage[0] on p[0] (high priority): waiting for link p[2].link0 <-> p[0].link1"));
-  CHECK_THAT(r, Catch::Contains("stage[1] on p[1] (high priority): waiting for link p[0].link0 <-> p[1].link1"));
-  CHECK_THAT(r, Catch::Contains("stage[2] on p[2] (high priority): waiting for link p[1].link0 <-> p[2].link1"));
+  CHECK_THAT(r, Catch::Contains("stage[0] on p[0] (high priority): waiting for input from channel c2.to.0 over link p[2].link0 <-> p[0].link1 (a->b)"));
+  CHECK_THAT(r, Catch::Contains("stage[1] on p[1] (high priority): waiting for input from channel c0.to.1 over link p[0].link0 <-> p[1].link1 (a->b)"));
+  CHECK_THAT(r, Catch::Contains("stage[2] on p[2] (high priority): waiting for input from channel c1.to.2 over link p[1].link0 <-> p[2].link1 (a->b)"));
 }
 
 TEST_CASE("a process waiting on a link channel nobody outputs to", "[networks][deadlock]") {
@@ -115,7 +115,7 @@ TEST_CASE("a process waiting on a link channel nobody outputs to", "[networks][d
       "PLACE quiet ON b\n",
       programs);
   CHECK_THAT(r, Catch::StartsWith("deadlock at "));
-  CHECK_THAT(r, Catch::Contains("listener on a (high priority): waiting for link a.link0 <-> b.link0 b->a input"));
+  CHECK_THAT(r, Catch::Contains("listener on a (high priority): waiting for input from channel from.b over link a.link0 <-> b.link0 (b->a)"));
   // The process that ended is not listed.
   CHECK_THAT(r, !Catch::Contains("quiet"));
 }

@@ -30,20 +30,21 @@
 //  - the link is a byte stream: an input takes as many bytes as it asks for, whatever the sizes
 //    of the messages output; bytes are copied with memcpy (payloads are trivially copyable).
 //
-// Two modes, same results. Detailed: one kernel event per packet end (and one for each ack
-// point and data packet start; an ack that finds its wire free starts at its ack point). Fast (the default): when a byte starts, the receiver is inputting
-// for at least one more byte and the opposite direction is idle, or frozen (its sender waiting
-// for the ack of a byte held in the one-byte buffer), nothing but the other side starting an
-// output or an input can change the next bytes' times, so the link keeps the packet events of
-// those bytes in its own queue and schedules one kernel event, at the ack point of the run's
-// last byte. There, or when the other side starts an output or an input, or when the mode changes,
-// it sets its state in closed form to the detailed model's at the start of the latest byte,
-// replays that byte's events up to that instant with the same handlers and hands what is left
+// Two modes, same results. Detailed: one kernel event per packet end, ack point and data
+// packet start (an ack that finds its wire free starts at its ack point). Fast (the default):
+// when a byte starts, the receiver is inputting for at least one more byte and the opposite
+// direction is idle, or frozen (its sender waiting for the ack of a byte held in the one-byte
+// buffer), nothing but the other side starting an output or an input can change the next
+// bytes' times, so the link keeps the packet events of those bytes in its own queue and
+// schedules one kernel event, at the ack point of the run's last byte. There, or when the other
+// side starts an output or an input, or when the mode changes, it sets its state in closed form
+// to the detailed model's at the start of the latest byte, replays that byte's events up to that
+// instant with the same handlers and hands what is left
 // to the kernel, so the detailed model continues from the same state. trace(), bytes() and
-// busy() compute a run's packet edges up to the kernel's now on demand (after
-// Kernel::run(limit) stops early, now is the last event's time, which in fast mode may be
-// earlier than the detailed model's last link event before the limit; from inside an event the
-// two agree). The Link must outlive the kernel run: pending events point to it.
+// busy() compute a run's packet edges up to the kernel's now on demand: they agree with the
+// detailed model after Kernel::run(limit) and in any event not at a packet edge's instant (at
+// one, they count the edges of that instant as happened). The Link must outlive the kernel
+// run: pending events point to it.
 #include <array>
 #include <cstdint>
 #include <string>

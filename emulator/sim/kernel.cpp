@@ -132,6 +132,9 @@ Kernel::Outcome Kernel::run(Time limit) {
     const bool from_fifo =
         now_head_ < now_queue_.size() && (heap_.empty() || !before(heap_.front(), now_queue_[now_head_]));
     if ((from_fifo ? now_queue_[now_head_].at : heap_.front().at) > limit) {
+      // Everything up to the limit has happened: the clock stands there (the FIFO is empty, as
+      // its events are at now_, which is not beyond the limit).
+      now_ = std::max(now_, limit);
       limit_ = Time::max();
       return Outcome::time_limit;
     }

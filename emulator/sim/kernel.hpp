@@ -66,7 +66,8 @@ class Kernel {
   // a program that starts processes for ever (a PAR in a loop) runs in bounded memory.
   void spawn(Task task, std::string name);
 
-  // Runs events up to and including `limit`; throws ProcessError if a task throws.
+  // Runs events up to and including `limit`; throws ProcessError if a task throws. When it
+  // returns time_limit, now() is the limit (every event up to it has run, none after).
   Outcome run(Time limit = Time::max());
   void stop() { stop_requested_ = true; }
 

@@ -265,8 +265,12 @@ TEST_CASE("run(limit) runs the events up to and including the limit, and a later
   CHECK(k.run(at_us(10)) == Kernel::Outcome::time_limit);
   CHECK(args_of(r) == std::vector<std::uint64_t>{1});
   CHECK(k.now() == at_us(10));
+  // A limit between events: the clock stands at the limit, not at the last event before it.
+  CHECK(k.run(at_us(10) + Duration::ns(500)) == Kernel::Outcome::time_limit);
+  CHECK(k.now() == at_us(10) + Duration::ns(500));
   CHECK(k.run() == Kernel::Outcome::finished);
   CHECK(args_of(r) == std::vector<std::uint64_t>{1, 2});
+  CHECK(k.now() == at_us(11));
 }
 
 TEST_CASE("stop() ends run() with Outcome::stopped before the next event, and run() resumes", "[kernel]") {

@@ -39,9 +39,8 @@
 // schedules one kernel event, at the ack point of the run's last byte. There, or when the other
 // side starts an output or an input, or when the mode changes, it sets its state in closed form
 // to the detailed model's at the start of the latest byte, replays that byte's events up to that
-// instant with the same handlers and hands what is left
-// to the kernel, so the detailed model continues from the same state. trace(), bytes() and
-// busy() compute a run's packet edges up to the kernel's now on demand: they agree with the
+// instant with the same handlers and hands what is left to the kernel, so the detailed model
+// continues from the same state. trace(), bytes() and busy() compute a run's packet edges up to the kernel's now on demand: they agree with the
 // detailed model after Kernel::run(limit) and in any event not at a packet edge's instant (at
 // one, they count the edges of that instant as happened). The Link must outlive the kernel
 // run: pending events point to it.

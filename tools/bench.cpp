@@ -4,7 +4,9 @@
 //   t800emu-bench [--periods N] [TOPOLOGY...]   emulate N control periods of each topology
 //                                                (default: the embedded case study); print
 //                                                periods per wall second, the ratio to real
-//                                                time, and peak memory
+//                                                time, peak memory, kernel events a period (in
+//                                                brackets those of links) and link messages a
+//                                                period
 //   t800emu-bench --soak N [--every K] [TOPOLOGY] one run of N periods, stopped every K periods
 //                                                (default N/10) to print the resident memory:
 //                                                flat if nothing accumulates per period
@@ -57,18 +59,26 @@ long peak_resident_bytes() {
   return ru.ru_maxrss * 1024;
 }
 
+// Besides the speed, what each period costs the host: kernel events (of which link events) and
+// link messages, which do not depend on the load.
 int speed(std::uint64_t periods, const std::vector<std::string>& files) {
-  fmt::print("{:<34} {:>10} {:>14} {:>12} {:>11}\n", "topology", "periods", "periods/s", "x real time", "peak RSS");
+  fmt::print("{:<34} {:>8} {:>11} {:>12} {:>9} {:>15} {:>10}\n", "topology", "periods", "periods/s", "x real time",
+             "peak RSS", "events/period", "link msgs");
   for (const auto& f : files) {
     const net::Topology t = load(f);
+    app::HostCounters c;
     app::RunOptions o;
     o.periods = periods;
+    o.counters = &c;
     const auto start = std::chrono::steady_clock::now();
     const report::RunSummary s = app::run_topology(t, o);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double rate = static_cast<double>(s.periods) / wall;
-    fmt::print("{:<34} {:>10} {:>14.0f} {:>11.0f}x {:>8.0f} MB\n", f.empty() ? "single.top (embedded)" : f, s.periods,
-               rate, s.emulated_s / wall, megabytes(peak_resident_bytes()));
+    const double n = s.periods > 0 ? static_cast<double>(s.periods) : 1.0;
+    fmt::print("{:<34} {:>8} {:>11.0f} {:>11.0f}x {:>6.0f} MB {:>7.0f} ({:>5.0f}) {:>10.1f}\n",
+               f.empty() ? "single.top (embedded)" : f, s.periods, rate, s.emulated_s / wall,
+               megabytes(peak_resident_bytes()), static_cast<double>(c.kernel_events) / n,
+               static_cast<double>(c.link_kernel_events) / n, static_cast<double>(c.link_messages) / n);
   }
   return 0;
 }

@@ -147,6 +147,16 @@ report::RunSummary run_topology(const net::Topology& topology, const RunOptions&
                                      bound_s, network.blocked_processes()));
   }
 
+  if (options.counters != nullptr) {
+    HostCounters& c = *options.counters;
+    c = {};
+    c.kernel_events = network.kernel().events_processed();
+    for (const auto& conn : network.connections()) {
+      c.link_kernel_events += conn.link->kernel_events();
+      c.link_messages += conn.link->messages(link::Side::a) + conn.link->messages(link::Side::b);
+    }
+  }
+
   report::RunSummary r;
   r.version = T800EMU_VERSION;
   r.topology = topology.file;

@@ -12,6 +12,14 @@
 namespace t800emu::app {
 
 // Command-line settings; each overrides the topology's PARAM of the same name.
+// What the host did for a run, for the benchmark (not part of the report: it depends on the
+// emulator's implementation, not on the emulated network).
+struct HostCounters {
+  std::uint64_t kernel_events = 0;       // events the kernel ran
+  std::uint64_t link_kernel_events = 0;  // of which the links scheduled
+  std::uint64_t link_messages = 0;       // messages completed over all links, both directions
+};
+
 struct RunOptions {
   std::optional<std::uint64_t> periods;
   std::optional<std::string> precision;   // REAL32 | REAL64
@@ -19,6 +27,7 @@ struct RunOptions {
   std::optional<std::string> parameters;  // VAL | variables
   std::optional<double> max_time_s;       // stop a runaway emulation
   kernels::ProgramTable programs;          // programs besides the shipped ones (tests)
+  HostCounters* counters = nullptr;        // filled in at the end of a run, if given
 };
 
 // The emulated program failed: deadlock, a process threw, the time bound was reached.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 #include "emulator/t800/cost_table.hpp"
 
@@ -14,6 +15,9 @@ namespace t8 = t800::facts;
 // turnaround does and before its data packet ends, so a byte's edges never tie.
 static_assert(2 * t8::link_ack_bits <= t8::link_ack_to_data_half_bits);
 static_assert(t8::link_ack_delay_half_bits + 2 * t8::link_ack_bits < 2 * t8::link_data_bits);
+// ... and (materialize) that a run's next data packet is ready only after the ack end or data end
+// that posts it, so it starts in a late arbitration.
+static_assert(t8::link_ack_delay_half_bits + t8::link_ack_to_data_half_bits > 2 * t8::link_data_bits);
 
 const char* to_string(Side s) { return s == Side::a ? "a" : "b"; }
 
@@ -189,11 +193,14 @@ bool Link::try_start_run(Side from) {
 // Ends the run at now: moves the state in closed form to the start of the last byte that has
 // started, replays that byte's events up to now, in kernel order, with the detailed handlers
 // (they schedule into pending_ while the run is active), then gives the rest to the kernel.
-// A byte starts in its wire's arbitration, a late event: from an ordinary event at a byte's
-// start time, that byte has not started yet, and late events at now are left to the kernel.
-// The ordinary link events at one instant leave the same state in any order (they only post
-// packets and free wires; the late arbitration decides), so replaying those at now before the
-// caller acts gives the detailed model's state.
+// A byte after a run's first starts in its wire's arbitration, a late event (its data packet
+// becomes ready after the event that posts it: static_assert above): from an ordinary event at
+// a byte's start time, that byte has not started yet, and late events at now are left to the
+// kernel. The ordinary link events at one instant leave the same state in any order: they post
+// packets, free wires and start acks (which would win any tie) or data packets nothing can
+// contest, so replaying those at now before the caller acts gives the detailed model's state.
+// No replayed event wakes a process: a run ends at its last byte's ack point, before the
+// events that do (wake checks it).
 void Link::materialize() {
   if (!run_.active) return;
   const sim::Time t = kernel_.now();
@@ -208,6 +215,10 @@ void Link::materialize() {
     return x.at != y.at ? x.at < y.at : x.late != y.late ? y.late : x.seq < y.seq;
   };
   replaying_ = true;
+  struct EndReplay {
+    bool& replaying;
+    ~EndReplay() { replaying = false; }  // also if a handler throws (a broken invariant)
+  } end_replay{replaying_};
   for (;;) {
     auto next = pending_.end();
     for (auto it = pending_.begin(); it != pending_.end(); ++it) {
@@ -321,10 +332,12 @@ Link::Direction::Direction(Link& link, Side from)
       route_(" over link " + link.name_ + " (" + to_string(from) + "->" + to_string(other(from)) + ")") {}
 
 const std::string& Link::Direction::wait_name(const occam::ChannelBase& c) {
-  for (const auto& [channel, name] : wait_names_) {
-    if (channel == &c) return name;
+  const std::string& name = c.name();
+  if (channel_name_length_ != name.size() || wait_name_.compare(0, name.size(), name) != 0 || wait_name_.empty()) {
+    wait_name_ = name + route_;
+    channel_name_length_ = name.size();
   }
-  return wait_names_.emplace_back(&c, c.name() + route_).second;
+  return wait_name_;
 }
 
 // out on a link channel: the CPU executes the instruction, then the link engine takes over and
@@ -471,14 +484,13 @@ bool Link::ack_may_start_now(Side wire) const {
   return r.slot == Receiver::Slot::held || r.identified || r.identify_at <= now();
 }
 
+// Only data packets wait for an arbitration (kick starts an ack ready on a free wire at once,
+// so an ack posted at the data packet's instant has taken the wire by now).
 void Link::on_arbitrate(void* self, std::uint64_t wire) {
   Link& l = *static_cast<Link*>(self);
   Wire& w = l.wires_[wire];
-  const sim::Time now = l.now();
   w.arbitration_due = false;
-  if (w.ack_waiting && w.ack_ready <= now) {
-    l.start_ack(side(wire));
-  } else if (w.data_waiting && w.data_ready <= now) {
+  if (!w.ack_waiting && w.data_waiting && w.data_ready <= l.now()) {
     l.start_data(side(wire));
   } else {
     l.kick(side(wire));
@@ -536,7 +548,7 @@ void Link::on_data_end(void* self, std::uint64_t from) {
   l.kick(side(from));
   if (r.acknowledged) {
     occam::Process* p = r.process;
-    if (l.deliver(side(from))) p->where().make_ready(*p);
+    if (l.deliver(side(from))) l.wake(*p);
     return;
   }
   // No input wants it: the byte waits in the one-byte buffer, and an ALT may now select it.
@@ -562,7 +574,16 @@ void Link::on_ack_end(void* self, std::uint64_t from) {
   }
   occam::Process* p = std::exchange(s.process, nullptr);
   ++s.message;
-  p->where().make_ready(*p);
+  l.wake(*p);
+}
+
+// A process whose transfer is done becomes ready now, with the instant's other link wake-ups
+// (Scheduler::make_ready_after_instant): in slot order, whatever the order of the link events.
+void Link::wake(occam::Process& p) {
+  if (replaying_ && replay_now_ != kernel_.now()) {
+    throw std::logic_error("link " + name_ + ": a replayed event would wake " + p.name() + " in the past");
+  }
+  p.where().make_ready_after_instant(p);
 }
 
 }  // namespace t800emu::link

@@ -40,14 +40,13 @@
 // side starts an output or an input, or when the mode changes, it sets its state in closed form
 // to the detailed model's at the start of the latest byte, replays that byte's events up to that
 // instant with the same handlers and hands what is left to the kernel, so the detailed model
-// continues from the same state. trace(), bytes() and busy() compute a run's packet edges up to the kernel's now on demand: they agree with the
-// detailed model after Kernel::run(limit) and in any event not at a packet edge's instant (at
-// one, they count the edges of that instant as happened). The Link must outlive the kernel
-// run: pending events point to it.
+// continues from the same state. trace(), bytes() and busy() compute a run's packet edges up to
+// the kernel's now on demand: they agree with the detailed model after Kernel::run(limit) and in
+// any event not at a packet edge's instant (at one, the two may differ by that instant's edges).
+// The Link must outlive the kernel run: pending events point to it.
 #include <array>
 #include <cstdint>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "emulator/occam/channel.hpp"
@@ -132,12 +131,13 @@ class Link {
 
    private:
     // What a process blocked on channel c waits for, in deadlock reports: the channel, then the
-    // link direction. Built once per channel (a direction carries one or a few).
+    // link direction. Rebuilt only when the channel changes (a direction usually carries one).
     const std::string& wait_name(const occam::ChannelBase& c);
     Link& link_;
     Side from_;
     std::string route_;  // " over link <name> (a->b)"
-    std::vector<std::pair<const occam::ChannelBase*, std::string>> wait_names_;
+    std::string wait_name_;
+    std::size_t channel_name_length_ = 0;
   };
 
   // The wire driven by one side: at most one data packet (its own) and one ack (for the other
@@ -220,6 +220,7 @@ class Link {
   void try_acknowledge(Side from);
   bool deliver(Side from);
   void kick(Side wire);
+  void wake(occam::Process& p);
   bool ack_may_start_now(Side wire) const;
   void start_data(Side from);
   void start_ack(Side wire);

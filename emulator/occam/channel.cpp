@@ -6,7 +6,8 @@ namespace t800emu::occam {
 
 void ChannelBase::set_external_ready(bool r) {
   external_ready_ = r;
-  if (r) notify_alter();
+  // A link's byte in the buffer: the ALT wakes with the instant's other link wake-ups.
+  if (r && alter_ != nullptr && alter_->alt_guard_ready()) alter_->where().make_ready_after_instant(*alter_);
 }
 
 void ChannelBase::notify_alter() {

@@ -65,6 +65,12 @@ class Scheduler {
   virtual void block(Process& p, std::coroutine_handle<> h) = 0;
   // A blocked (or new) process becomes ready to run.
   virtual void make_ready(Process& p) = 0;
+  // The same, for a wake-up by a link engine (its message done, or a byte in the buffer for an
+  // ALT): p becomes ready at this instant, after its ordinary events, and processes woken so
+  // at one instant join the queue in the order of their slots, whatever the order of the
+  // events that woke them (a link's events may be computed in closed form, in another order
+  // than the packet-by-packet model's). A process no longer blocked by then is left alone.
+  virtual void make_ready_after_instant(Process& p) { make_ready(p); }
   // p has ended: free the CPU.
   virtual void terminate(Process& p) = 0;
   // Value of the timer of the given priority (timer 0: high, timer 1: low), in ticks.

@@ -124,7 +124,6 @@ void Kernel::task_finished(std::size_t slot) {
 
 Kernel::Outcome Kernel::run(Time limit) {
   stop_requested_ = false;
-  in_ordinary_event_ = false;  // a callback that threw left it set
   limit_ = limit;
   Event e;
   while (pending()) {
@@ -150,9 +149,14 @@ Kernel::Outcome Kernel::run(Time limit) {
     if (!e.guard.live()) continue;
     now_ = e.at;
     ++events_processed_;
-    in_ordinary_event_ = (e.seq & kLate) == 0;
-    e.fn(e.target, e.arg);
-    in_ordinary_event_ = false;
+    {
+      struct Phase {
+        bool& in_ordinary;
+        ~Phase() { in_ordinary = false; }  // also when the callback throws
+      } phase{in_ordinary_event_};
+      in_ordinary_event_ = (e.seq & kLate) == 0;
+      e.fn(e.target, e.arg);
+    }
     if (failure_) {
       auto f = std::exchange(failure_, nullptr);
       try {

@@ -53,13 +53,19 @@ class Kernel {
 
   void resume_at(Time t, std::coroutine_handle<> h, Guard g = {});
   void call_at(Time t, Callback fn, void* target, std::uint64_t arg = 0, Guard g = {});
-  // Like call_at, but the event runs after every call_at/resume_at event at t, whenever those
-  // were scheduled (late events at one instant run in the order they were scheduled). For
-  // decisions that must see everything that happens at an instant, whatever the order of its
-  // events: a link wire choosing between an ack and a data packet ready at the same time.
+  // Like call_at, but the event runs after the call_at/resume_at events at t, whenever those
+  // were scheduled: it runs only when no ordinary event at t is queued (one that a late event
+  // schedules for t runs before the remaining late ones). Late events at one instant run in
+  // the order they were scheduled. For decisions that must see everything that happens at an
+  // instant, whatever the order of its events: a link wire choosing between an ack and a data
+  // packet ready at the same time.
   void call_late_at(Time t, Callback fn, void* target, std::uint64_t arg = 0, Guard g = {});
-  // true while a late event runs, and outside run(): every ordinary event at now() has run.
-  bool ordinary_events_done() const { return !in_ordinary_event_; }
+  // Whether every ordinary event at now() has run: false inside an ordinary event, and
+  // otherwise true unless one at now() is still queued (after stop(), say).
+  bool ordinary_events_done() const {
+    if (in_ordinary_event_ || now_head_ < now_queue_.size()) return false;
+    return heap_.empty() || heap_.front().at != now_ || (heap_.front().seq & kLate) != 0;
+  }
 
   // Takes ownership of a top-level task; it first runs at the current time, in spawn order.
   // The frame is destroyed as soon as the task ends (its exception, if any, kept for run()), so

@@ -197,6 +197,27 @@ void Processor::make_ready(Process& p) {
   }
 }
 
+void Processor::make_ready_after_instant(Process& p) {
+  if (woken_by_links_.empty()) kernel_.call_late_at(kernel_.now(), &on_instant_end, this);
+  woken_by_links_.push_back(&p);
+}
+
+void Processor::on_instant_end(void* self, std::uint64_t) {
+  auto& cpu = *static_cast<Processor*>(self);
+  std::vector<Process*> woken;
+  woken.swap(cpu.woken_by_links_);
+  std::sort(woken.begin(), woken.end(), [](const Process* x, const Process* y) { return x->slot < y->slot; });
+  for (Process* p : woken) {
+    const auto kind = p->wait_state().kind;
+    // An ALT's wake was decided when its guard became ready (alt_guard_ready, which also made
+    // its state Ready, so no other wake-up comes for it).
+    if (kind == occam::WaitState::Kind::ready || kind == occam::WaitState::Kind::running) continue;
+    cpu.make_ready(*p);
+  }
+  woken.clear();
+  if (cpu.woken_by_links_.empty()) woken.swap(cpu.woken_by_links_);  // keep the capacity
+}
+
 void Processor::terminate(Process& p) {
   current_ = nullptr;
   processes_.remove(p);

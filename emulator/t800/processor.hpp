@@ -43,6 +43,7 @@ class Processor final : public occam::Scheduler {
   bool spend_now(Process& p) override;
   void block(Process& p, std::coroutine_handle<> h) override;
   void make_ready(Process& p) override;
+  void make_ready_after_instant(Process& p) override;
   void terminate(Process& p) override;
   std::uint32_t timer(Priority pri) const override;
   sim::Time time_after(Priority pri, std::uint32_t t) const override;
@@ -61,6 +62,7 @@ class Processor final : public occam::Scheduler {
  private:
   static void on_burst_end(void* self, std::uint64_t);
   static void on_wake(void* self, std::uint64_t arg);
+  static void on_instant_end(void* self, std::uint64_t);
 
   void dispatch(Process& p, std::uint64_t latency_cycles, bool resumes_interrupted = false);
   void dispatch_next();
@@ -75,6 +77,7 @@ class Processor final : public occam::Scheduler {
   MemoryConfig memory_;
 
   occam::ProcessTable processes_;
+  std::vector<Process*> woken_by_links_;  // at this instant, made ready at its end
 
   Process* current_ = nullptr;      // holds the CPU (running its code, or spending a burst)
   Process* interrupted_ = nullptr;  // the low-priority process a high one preempted

@@ -552,3 +552,122 @@ TEST_CASE("a run while the opposite direction is frozen by a held byte ends exac
   CHECK(b_acked[0] == tie);                        // the held byte's ack first ...
   CHECK(a_data[16] == tie + half_bits(ref, 4));   // ... then A's byte 16, once the ack has ended
 }
+
+namespace {
+sim::Task input_then_compute(Process& p, Channel<Bytes<16>>& c, Bytes<16>& dst, std::uint64_t before, Time& got,
+                             Time& done) {
+  p.charge(before);
+  co_await p.spend();
+  co_await c.in(p, dst);
+  got = p.now();
+  p.charge(50);
+  co_await p.spend();
+  done = p.now();
+}
+}  // namespace
+
+// Two links deliver to one CPU at the same instant. In the fast path a run's events are
+// scheduled when the run starts, so two links' deliveries at one instant can come in another
+// order than in the packet-by-packet model (a run that starts at byte 1 against one that starts
+// at byte 0); processes woken by links at one instant therefore become ready in slot order,
+// after the instant's other events (Scheduler::make_ready_after_instant). Both modes must give
+// every process the same times, and the two receivers, low priority on one CPU, must take it in
+// the order they were created whichever link's message ends first in the kernel.
+TEST_CASE("processes woken by two links at the same instant run in the same order in both modes", "[link][fast]") {
+  int same_instant = 0;
+  for (std::uint64_t before = 0; before < 120; ++before) {
+    for (int order = 0; order < 2; ++order) {
+      CAPTURE(before, order);
+      // Times: r1 got, r1 done, r2 got, r2 done, then the arrival (last data end) on L1 and L2.
+      auto run = [&](bool detailed) {
+        sim::Kernel k;
+        Processor w1(k, "W1", Clock::mhz20()), w2(k, "W2", Clock::mhz20()), m(k, "M", Clock::mhz20());
+        Link l1(k, "L1", 20, detailed), l2(k, "L2", 20, detailed);
+        l1.enable_trace();
+        l2.enable_trace();
+        Channel<Bytes<16>> c1("c1"), c2("c2");
+        l1.connect(Side::a, c1);
+        l2.connect(Side::a, c2);
+        Time s1, s2;
+        std::array<Time, 6> t{};
+        Bytes<16> d1{}, d2{};
+        auto out1 = [&] {
+          launch(w1, "out1", [&](Process& p) { return output_once(p, c1, pattern<16>(), s1, 100); }, Priority::high);
+        };
+        auto out2 = [&] {
+          launch(w2, "out2", [&](Process& p) { return output_once(p, c2, pattern<16>(), s2, 100); }, Priority::high);
+        };
+        if (order == 0) {
+          out1();
+          out2();
+        } else {
+          out2();
+          out1();
+        }
+        launch(m, "r2", [&](Process& p) { return input_then_compute(p, c2, d2, 0, t[2], t[3]); });
+        launch(m, "r1", [&](Process& p) { return input_then_compute(p, c1, d1, before, t[0], t[1]); });
+        REQUIRE(k.run() == sim::Kernel::Outcome::finished);
+        CHECK(d1 == pattern<16>());
+        CHECK(d2 == pattern<16>());
+        t[4] = times(l1, Side::a, Kind::data_end).back();
+        t[5] = times(l2, Side::a, Kind::data_end).back();
+        return t;
+      };
+      const auto d = run(true), f = run(false);
+      CHECK(f == d);
+      if (d[4] == d[5]) {
+        // Both messages end at one instant: r2, created first, takes the CPU then and computes
+        // its 50 cycles; r1 follows when r2 ends.
+        ++same_instant;
+        CHECK(d[2] == d[5]);
+        CHECK(d[0] == d[3]);
+        CHECK(d[3] == d[2] + Duration::ns(50 * 50));
+      }
+    }
+  }
+  CHECK(same_instant > 0);  // the case the test is about occurs
+}
+
+namespace {
+void stop_kernel(void* k, std::uint64_t) { static_cast<sim::Kernel*>(k)->stop(); }
+}  // namespace
+
+// The frozen-run tie above, stopped by Kernel::stop() at the tie instant, before the input's
+// event, then switched to the detailed mode from outside run(): the byte due at that instant
+// has not started (the late arbitration has not run), so the held byte's ack still goes first
+// and the run ends as if never stopped.
+TEST_CASE("a run switched to the detailed mode after stop() at a byte's start continues exactly", "[link][fast]") {
+  auto run = [](bool detailed, bool stop_and_switch) {
+    sim::Kernel k;
+    Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
+    Link l(k, "A.0-B.0", 20, detailed);
+    l.enable_trace();
+    Channel<Bytes<64>> ab("ab");
+    Channel<Bytes<2>> ba("ba");
+    l.connect(Side::a, ab);
+    l.connect(Side::b, ba);
+    Time a_sent, b_sent, a_received, b_received;
+    Bytes<2> at_a{};
+    Bytes<64> at_b{};
+    const std::uint64_t delay = 40, to_tie = 184 - a.cycles(Operation::input, 2);
+    const Time tie = Time::at(a.clock().cycles(delay) + cost(a, Operation::output, 64)) + half_bits(l, 23) * 16;
+    if (stop_and_switch) k.call_at(tie, &stop_kernel, &k);
+    launch(b, "out ba", [&](Process& p) { return output_once(p, ba, pattern<2>(3), b_sent); }, Priority::high);
+    launch(b, "in ab", [&](Process& p) { return input_once(p, ab, at_b, b_received); });
+    launch(a, "out ab", [&](Process& p) { return output_once(p, ab, pattern<64>(), a_sent, delay); }, Priority::high);
+    launch(a, "in ba", [&](Process& p) { return input_once(p, ba, at_a, a_received, to_tie); });
+    sim::Kernel::Outcome o = k.run();
+    if (stop_and_switch) {
+      REQUIRE(o == sim::Kernel::Outcome::stopped);
+      CHECK(k.now() == tie);
+      CHECK_FALSE(k.ordinary_events_done());  // the input's event at the tie is still queued
+      l.set_detailed(true);
+      o = k.run();
+    }
+    REQUIRE(o == sim::Kernel::Outcome::finished);
+    return std::make_tuple(l.trace(), a_received, b_sent, b_received, a_sent);
+  };
+  const auto reference = run(true, false);
+  CHECK(run(true, true) == reference);
+  CHECK(run(false, true) == reference);
+}

@@ -38,3 +38,25 @@ TEST_CASE("pipeline and farms compute the single CPU's torques, bit for bit", "[
 TEST_CASE("the two precisions give different torque bits (the identity above is not vacuous)", "[networks][torques]") {
   CHECK(run("farm3.top", "REAL32", "once").torque_hash != run("farm3.top", "REAL64", "once").torque_hash);
 }
+
+// The links' fast path (runs of bytes in closed form) against their packet-by-packet reference
+// on whole networks: every shipped network gives the same report, to the last digit, with every
+// link in the detailed mode (tests/link compares the two on random scenarios, this on the
+// farms' own traffic: headers, bodies, ALTs, relays and both directions at once).
+TEST_CASE("every network gives the same report with its links in the packet-by-packet mode", "[networks][links]") {
+  for (const char* file : {"pipeline4.top", "farm3.top", "farm7.top", "tree7.top", "farm64.top"}) {
+    CAPTURE(file);
+    const net::Topology t = net::load_topology(std::string(T800EMU_TOPOLOGY_DIR) + "/" + file);
+    app::RunOptions fast, detailed;
+    fast.periods = detailed.periods = 50;
+    detailed.detailed_links = true;
+    app::HostCounters fast_counts, detailed_counts;
+    fast.counters = &fast_counts;
+    detailed.counters = &detailed_counts;
+    const std::string a = report::format_text(app::run_topology(t, fast));
+    const std::string b = report::format_text(app::run_topology(t, detailed));
+    CHECK(a == b);
+    CHECK(fast_counts.link_messages == detailed_counts.link_messages);
+    CHECK(fast_counts.link_kernel_events < detailed_counts.link_kernel_events);
+  }
+}

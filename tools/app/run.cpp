@@ -125,6 +125,9 @@ report::RunSummary run_topology(const net::Topology& topology, const RunOptions&
   net::Network network(topology);
   kernels::ControlRecord record;
   auto program = kernels::build_program(topology, network, s.loop, record, options.programs);
+  if (options.detailed_links) {
+    for (const auto& conn : network.connections()) conn.link->set_detailed(true);
+  }
 
   // A run that has not finished by this emulated time is stopped: twice the periods asked for,
   // or the user's bound.

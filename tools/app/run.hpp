@@ -11,7 +11,6 @@
 
 namespace t800emu::app {
 
-// Command-line settings; each overrides the topology's PARAM of the same name.
 // What the host did for a run, for the benchmark (not part of the report: it depends on the
 // emulator's implementation, not on the emulated network).
 struct HostCounters {
@@ -20,6 +19,7 @@ struct HostCounters {
   std::uint64_t link_messages = 0;       // messages completed over all links, both directions
 };
 
+// Command-line settings; each overrides the topology's PARAM of the same name.
 struct RunOptions {
   std::optional<std::uint64_t> periods;
   std::optional<std::string> precision;   // REAL32 | REAL64
@@ -28,6 +28,9 @@ struct RunOptions {
   std::optional<double> max_time_s;       // stop a runaway emulation
   kernels::ProgramTable programs;          // programs besides the shipped ones (tests)
   HostCounters* counters = nullptr;        // filled in at the end of a run, if given
+  // Every link in its packet-by-packet reference mode (Link::set_detailed): the same report,
+  // slower; for checking the fast path on whole networks.
+  bool detailed_links = false;
 };
 
 // The emulated program failed: deadlock, a process threw, the time bound was reached.

@@ -216,6 +216,14 @@ void Processor::on_instant_end(void* self, std::uint64_t) {
   }
   woken.clear();
   if (cpu.woken_by_links_.empty()) woken.swap(cpu.woken_by_links_);  // keep the capacity
+  // A process that took the idle CPU with nothing to spend would resume by an event now, the
+  // next to run (ordinary events come before the remaining late ones): resume it here instead,
+  // in the same order, without the event.
+  const sim::Time now = cpu.kernel_.now();
+  if (cpu.in_burst_ && cpu.burst_start_ == now && cpu.burst_end_ == now) {
+    ++cpu.burst_epoch_;
+    on_burst_end(&cpu, 0);
+  }
 }
 
 void Processor::terminate(Process& p) {

@@ -26,11 +26,13 @@ Kernel::~Kernel() {
 }
 
 void Kernel::push(const Event& e) {
-  // now_queue_ holds events of one time only, so a FIFO of them stays in (time, sequence) order.
-  // Late events go to the heap, which orders them after the FIFO's ordinary ones by sequence.
-  if (e.at == now_ && (e.seq & kLate) == 0 && (now_head_ == now_queue_.size() || now_queue_.back().at == now_)) {
-    now_queue_.push_back(e);
-    return;
+  if (e.at == now_) {
+    // Each FIFO holds events of one time only, so it stays in (time, sequence) order.
+    NowQueue& q = (e.seq & kLate) == 0 ? now_ordinary_ : now_late_;
+    if (q.empty() || q.events.back().at == now_) {
+      q.events.push_back(e);
+      return;
+    }
   }
   heap_push(e);
 }
@@ -128,21 +130,18 @@ Kernel::Outcome Kernel::run(Time limit) {
   Event e;
   while (pending()) {
     if (stop_requested_) return Outcome::stopped;
-    const bool from_fifo =
-        now_head_ < now_queue_.size() && (heap_.empty() || !before(heap_.front(), now_queue_[now_head_]));
-    if ((from_fifo ? now_queue_[now_head_].at : heap_.front().at) > limit) {
-      // Everything up to the limit has happened: the clock stands there (the FIFO is empty, as
-      // its events are at now_, which is not beyond the limit).
+    // The first of the three fronts (an ordinary FIFO event comes before any late one).
+    NowQueue* fifo = !now_ordinary_.empty() ? &now_ordinary_ : !now_late_.empty() ? &now_late_ : nullptr;
+    if (fifo != nullptr && !heap_.empty() && before(heap_.front(), fifo->front())) fifo = nullptr;
+    if ((fifo != nullptr ? fifo->front().at : heap_.front().at) > limit) {
+      // Everything up to the limit has happened: the clock stands there (the FIFOs are empty,
+      // as their events are at now_, which is not beyond the limit).
       now_ = std::max(now_, limit);
       limit_ = Time::max();
       return Outcome::time_limit;
     }
-    if (from_fifo) {
-      e = now_queue_[now_head_++];
-      if (now_head_ == now_queue_.size()) {
-        now_queue_.clear();
-        now_head_ = 0;
-      }
+    if (fifo != nullptr) {
+      fifo->pop_into(e);
     } else {
       heap_pop_into(e);
     }

@@ -63,7 +63,7 @@ class Kernel {
   // Whether every ordinary event at now() has run: false inside an ordinary event, and
   // otherwise true unless one at now() is still queued (after stop(), say).
   bool ordinary_events_done() const {
-    if (in_ordinary_event_ || now_head_ < now_queue_.size()) return false;
+    if (in_ordinary_event_ || !now_ordinary_.empty()) return false;
     return heap_.empty() || heap_.front().at != now_ || (heap_.front().seq & kLate) != 0;
   }
 
@@ -81,7 +81,9 @@ class Kernel {
   // later than t and t is within the run's limit): a burst of CPU time with nothing to
   // interfere needs no event, and gives the same times as if it had one.
   bool try_advance(Time t) {
-    if (t > limit_ || now_head_ < now_queue_.size() || (!heap_.empty() && heap_.front().at <= t)) return false;
+    if (t > limit_ || !now_ordinary_.empty() || !now_late_.empty() || (!heap_.empty() && heap_.front().at <= t)) {
+      return false;
+    }
     now_ = t;
     return true;
   }
@@ -122,24 +124,40 @@ class Kernel {
     std::string name;
   };
 
+  // Events scheduled for the time the clock stands at, in the order scheduled; emptied (and so
+  // holding one time only) before the clock moves on.
+  struct NowQueue {
+    std::vector<Event> events;
+    std::size_t head = 0;  // the first unprocessed event
+    bool empty() const { return head == events.size(); }
+    const Event& front() const { return events[head]; }
+    void pop_into(Event& out) {
+      out = events[head++];
+      if (head == events.size()) {
+        events.clear();
+        head = 0;
+      }
+    }
+  };
+
   void push(const Event& e);
   void heap_push(const Event& e);
   void heap_pop_into(Event& out);  // removes the heap's first event
-  bool pending() const { return now_head_ < now_queue_.size() || !heap_.empty(); }
+  bool pending() const { return !now_ordinary_.empty() || !now_late_.empty() || !heap_.empty(); }
   void task_finished(std::size_t slot);
 
   Time now_;
   Time limit_ = Time::max();
   std::uint64_t next_seq_ = 0;
   std::uint64_t events_processed_ = 0;
-  // The queue is split in two, for speed only: ordinary events scheduled for the current time
-  // while the clock stands at it go to now_queue_ (a FIFO: their sequence numbers rise, and
-  // every ordinary event in heap_ at that time was scheduled earlier, so has a lower one); all
-  // others, late ones included, go to heap_, a 4-ary min-heap by (time, sequence). run() always
-  // takes the first of the two fronts, so the order is exactly (time, sequence) as with one heap.
+  // The queue is split in three, for speed only: ordinary events scheduled for the current
+  // time while the clock stands at it go to now_ordinary_, late ones to now_late_ (FIFOs: their
+  // sequence numbers rise, and every event of the same kind in heap_ at that time was scheduled
+  // earlier, so has a lower one); all others go to heap_, a 4-ary min-heap by (time, sequence).
+  // run() always takes the first of the three fronts, so the order is exactly (time, sequence)
+  // as with one heap.
   std::vector<Event> heap_;
-  std::vector<Event> now_queue_;
-  std::size_t now_head_ = 0;  // now_queue_'s first unprocessed event
+  NowQueue now_ordinary_, now_late_;
   std::vector<Spawned> spawned_;          // a null handle marks a free slot
   std::vector<std::size_t> free_slots_;   // slots of ended tasks, reused by spawn
   std::size_t live_ = 0;

@@ -53,6 +53,7 @@ void Processor::schedule_burst_end() {
     end = std::min(end, std::max(timeslice_deadline_, kernel_.now()));
   }
   ++burst_epoch_;
+  if (ending_instant_ && burst_end_ == kernel_.now()) return;  // on_instant_end ends it, at once
   kernel_.call_at(end, &on_burst_end, this, 0, sim::Guard{&burst_epoch_, burst_epoch_});
 }
 
@@ -204,9 +205,15 @@ void Processor::make_ready_after_instant(Process& p) {
 
 void Processor::on_instant_end(void* self, std::uint64_t) {
   auto& cpu = *static_cast<Processor*>(self);
-  std::vector<Process*> woken;
-  woken.swap(cpu.woken_by_links_);
-  std::sort(woken.begin(), woken.end(), [](const Process* x, const Process* y) { return x->slot < y->slot; });
+  auto& woken = cpu.woken_by_links_;
+  if (woken.size() > 1) {
+    std::sort(woken.begin(), woken.end(), [](const Process* x, const Process* y) { return x->slot < y->slot; });
+  }
+  // make_ready only queues or dispatches: nothing here adds to woken. A process that takes the
+  // idle CPU with nothing to spend would resume by an event now, the next to run (ordinary
+  // events come before the remaining late ones): it resumes here instead, in the same order,
+  // without the event (schedule_burst_end leaves such a burst to this function).
+  cpu.ending_instant_ = true;
   for (Process* p : woken) {
     const auto kind = p->wait_state().kind;
     // An ALT's wake was decided when its guard became ready (alt_guard_ready, which also made
@@ -214,16 +221,10 @@ void Processor::on_instant_end(void* self, std::uint64_t) {
     if (kind == occam::WaitState::Kind::ready || kind == occam::WaitState::Kind::running) continue;
     cpu.make_ready(*p);
   }
+  cpu.ending_instant_ = false;
   woken.clear();
-  if (cpu.woken_by_links_.empty()) woken.swap(cpu.woken_by_links_);  // keep the capacity
-  // A process that took the idle CPU with nothing to spend would resume by an event now, the
-  // next to run (ordinary events come before the remaining late ones): resume it here instead,
-  // in the same order, without the event.
   const sim::Time now = cpu.kernel_.now();
-  if (cpu.in_burst_ && cpu.burst_start_ == now && cpu.burst_end_ == now) {
-    ++cpu.burst_epoch_;
-    on_burst_end(&cpu, 0);
-  }
+  if (cpu.in_burst_ && cpu.burst_end_ == now) on_burst_end(&cpu, 0);
 }
 
 void Processor::terminate(Process& p) {

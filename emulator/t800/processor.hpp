@@ -78,6 +78,7 @@ class Processor final : public occam::Scheduler {
 
   occam::ProcessTable processes_;
   std::vector<Process*> woken_by_links_;  // at this instant, made ready at its end
+  bool ending_instant_ = false;            // on_instant_end is making them ready
 
   Process* current_ = nullptr;      // holds the CPU (running its code, or spending a burst)
   Process* interrupted_ = nullptr;  // the low-priority process a high one preempted

@@ -671,3 +671,50 @@ TEST_CASE("a run switched to the detailed mode after stop() at a byte's start co
   CHECK(run(true, true) == reference);
   CHECK(run(false, true) == reference);
 }
+
+// The same frozen run, stopped by run(limit) exactly at a byte's start (everything at that
+// instant has run, its late arbitration included, so the byte has started) and switched to the
+// detailed mode from outside run(): it continues as if never stopped.
+TEST_CASE("a run switched to the detailed mode after run(limit) stops at a byte's start continues exactly",
+          "[link][fast]") {
+  auto run = [](bool detailed, bool limit_and_switch) {
+    sim::Kernel k;
+    Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
+    Link l(k, "A.0-B.0", 20, detailed);
+    l.enable_trace();
+    Channel<Bytes<64>> ab("ab");
+    Channel<Bytes<2>> ba("ba");
+    l.connect(Side::a, ab);
+    l.connect(Side::b, ba);
+    Time a_sent, b_sent, a_received, b_received;
+    Bytes<2> at_a{};
+    Bytes<64> at_b{};
+    const std::uint64_t delay = 40, to_tie = 184 - a.cycles(Operation::input, 2);
+    const Time fifth = Time::at(a.clock().cycles(delay) + cost(a, Operation::output, 64)) + half_bits(l, 23) * 5;
+    launch(b, "out ba", [&](Process& p) { return output_once(p, ba, pattern<2>(3), b_sent); }, Priority::high);
+    launch(b, "in ab", [&](Process& p) { return input_once(p, ab, at_b, b_received); });
+    launch(a, "out ab", [&](Process& p) { return output_once(p, ab, pattern<64>(), a_sent, delay); }, Priority::high);
+    launch(a, "in ba", [&](Process& p) { return input_once(p, ba, at_a, a_received, to_tie); });
+    std::size_t starts_at_limit = 0;
+    if (limit_and_switch) {
+      REQUIRE(k.run(fifth) == sim::Kernel::Outcome::time_limit);
+      CHECK(k.now() == fifth);
+      CHECK(k.ordinary_events_done());
+      for (const PacketEvent& e : l.trace()) starts_at_limit += e.kind == Kind::data_start && e.from == Side::a;
+      l.set_detailed(true);
+    }
+    REQUIRE(k.run() == sim::Kernel::Outcome::finished);
+    return std::make_tuple(l.trace(), a_received, b_sent, b_received, a_sent, starts_at_limit);
+  };
+  const auto reference = run(true, false);
+  for (const bool detailed : {true, false}) {
+    CAPTURE(detailed);
+    const auto r = run(detailed, true);
+    CHECK(std::get<5>(r) == 6);  // bytes 0 to 5 of A's message have started at the limit
+    CHECK(std::get<0>(r) == std::get<0>(reference));
+    CHECK(std::get<1>(r) == std::get<1>(reference));
+    CHECK(std::get<2>(r) == std::get<2>(reference));
+    CHECK(std::get<3>(r) == std::get<3>(reference));
+    CHECK(std::get<4>(r) == std::get<4>(reference));
+  }
+}

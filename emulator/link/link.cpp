@@ -184,9 +184,12 @@ bool Link::try_start_run(Side from) {
   run_.step = std::max(ack_delay_ + turnaround_, data_time_);
   ++run_.epoch;
   ++kernel_events_;
-  // At the last byte's ack point, where the detailed model has its next event: the replay then
-  // starts that byte's ack.
-  kernel_.call_at(run_last_start() + ack_delay_, &on_run_end, this, 0, sim::Guard{&run_.epoch, run_.epoch});
+  // At the end of the last byte's ack, where the detailed model first wakes a process (the
+  // sender, if that was its message's last byte): the replay starts and ends that ack. Wake-ups
+  // wait for the instant's end (make_ready_after_instant), so this event's place among the
+  // instant's ordinary events does not matter.
+  kernel_.call_at(run_last_start() + ack_delay_ + ack_time_, &on_run_end, this, 0,
+                  sim::Guard{&run_.epoch, run_.epoch});
   return true;
 }
 
@@ -199,8 +202,8 @@ bool Link::try_start_run(Side from) {
 // kernel. The ordinary link events at one instant leave the same state in any order: they post
 // packets, free wires and start acks (which would win any tie) or data packets nothing can
 // contest, so replaying those at now before the caller acts gives the detailed model's state.
-// No replayed event wakes a process: a run ends at its last byte's ack point, before the
-// events that do (wake checks it).
+// A replayed event wakes a process only at now (the sender, when the run's own event at the
+// end of its last ack replays that ack's end; wake checks it).
 void Link::materialize() {
   if (!run_.active) return;
   const sim::Time t = kernel_.now();
@@ -280,7 +283,7 @@ void Link::skip_to(std::uint32_t k) {
 
 // Byte first + k starts at start + k step; its ack runs from ack_delay_ after that for
 // ack_time_, its data packet for data_time_. The first byte's start is already in trace_; the
-// last byte's other edges come after the run.
+// last byte's data end comes after the run.
 void Link::run_edges(std::vector<PacketEvent>& out, sim::Time t) const {
   const std::uint64_t message = senders_[index(run_.from)].message;
   const std::size_t from = out.size();
@@ -289,14 +292,15 @@ void Link::run_edges(std::vector<PacketEvent>& out, sim::Time t) const {
     if (ds > t) break;
     const std::uint32_t byte = run_.first + k;
     if (k > 0) out.push_back(PacketEvent{ds, run_.from, PacketEvent::Kind::data_start, byte, message});
-    if (k + 1 == run_.length) break;
+    // The last byte's ack is the run's too (its event is at the ack's end); its data end is not.
+    const bool last = k + 1 == run_.length;
     const PacketEvent rest[] = {
         {ds + ack_delay_, run_.from, PacketEvent::Kind::ack_start, byte, message},
         {ds + ack_delay_ + ack_time_, run_.from, PacketEvent::Kind::ack_end, byte, message},
         {ds + data_time_, run_.from, PacketEvent::Kind::data_end, byte, message},
     };
-    for (const PacketEvent& e : rest) {
-      if (e.at <= t) out.push_back(e);
+    for (std::size_t j = 0; j < (last ? 2u : 3u); ++j) {
+      if (rest[j].at <= t) out.push_back(rest[j]);
     }
   }
   if (from == out.size()) return;
@@ -321,7 +325,7 @@ std::uint64_t Link::run_data_ended() const {
 }
 
 std::uint64_t Link::run_acks_ended() const {
-  return edges_by(kernel_.now(), run_.start + ack_delay_ + ack_time_, run_.step, run_.length - 1);
+  return edges_by(kernel_.now(), run_.start + ack_delay_ + ack_time_, run_.step, run_.length);
 }
 
 // --- the transport (runs in the processes) -----------------------------------------------------

@@ -36,7 +36,7 @@
 // direction is idle, or frozen (its sender waiting for the ack of a byte held in the one-byte
 // buffer), nothing but the other side starting an output or an input can change the next
 // bytes' times, so the link keeps the packet events of those bytes in its own queue and
-// schedules one kernel event, at the ack point of the run's last byte. There, or when the other
+// schedules one kernel event, at the end of the run's last ack. There, or when the other
 // side starts an output or an input, or when the mode changes, it sets its state in closed form
 // to the detailed model's at the start of the latest byte, replays that byte's events up to that
 // instant with the same handlers and hands what is left to the kernel, so the detailed model
@@ -199,7 +199,7 @@ class Link {
 
   // A run: bytes first .. first + length - 1 of from's message, byte k starting at
   // start + k * step, their events held in pending_ (in closed form but for the latest byte's)
-  // until the run's kernel event at the last byte's ack point.
+  // until the run's kernel event at the end of the last byte's ack.
   struct Run {
     bool active = false;
     Side from = Side::a;

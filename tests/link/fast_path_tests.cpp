@@ -353,8 +353,8 @@ TEST_CASE("a long one-way message takes a handful of kernel events in the fast p
   // Detailed, per byte: the data start (arbitration), the ack point (where the ack starts at
   // once, the wire back being free), the ack end and the data end: 4 events, less the first
   // byte's start, which nothing can contest (the out starts it at once). Fast: the run's event
-  // at the last byte's ack point (the replay starts its ack), its ack end and its data end: 3
-  // events a message.
+  // at the end of the last byte's ack (the replay starts and ends that ack, and the sender is
+  // done) and the last byte's data end: 2 events a message.
   constexpr std::uint32_t n = 256;
   auto events = [&](bool detailed) {
     sim::Kernel k;
@@ -372,7 +372,7 @@ TEST_CASE("a long one-way message takes a handful of kernel events in the fast p
   };
   const std::uint64_t detailed = events(true), fast = events(false);
   CHECK(detailed == 4 * n - 1);
-  CHECK(fast == 3);
+  CHECK(fast == 2);
   WARN("one 256-byte message one way: " << detailed << " link events detailed, " << fast << " fast");
 }
 

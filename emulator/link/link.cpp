@@ -397,6 +397,11 @@ bool Link::start_input(Side from, occam::Process& p, occam::ChannelBase& c, void
     if (r.marked != nullptr) std::exchange(r.marked, nullptr)->set_external_ready(false);
     return deliver(from);
   }
+  if (r.slot == Receiver::Slot::arriving && !r.identified) {
+    // Nobody was inputting when the byte started, so its ack point has no event yet.
+    if (now() >= r.identify_at) r.identified = true;
+    else schedule(r.identify_at, &on_data_identified, index(from));
+  }
   try_acknowledge(from);  // a byte already past its ack point is acknowledged now
   return false;
 }
@@ -520,7 +525,9 @@ void Link::start_data(Side from) {
   record(from, PacketEvent::Kind::data_start, byte, s.message);
   try_start_run(from);  // if it starts, the byte's events below go to pending_
   const sim::Time t = now();
-  schedule(t + ack_delay_, &on_data_identified, index(from));
+  // The ack point matters only to an input: with none waiting, start_input schedules it (or
+  // finds it passed) when one comes.
+  if (r.process != nullptr) schedule(t + ack_delay_, &on_data_identified, index(from));
   schedule(t + data_time_, &on_data_end, index(from));
 }
 

@@ -97,7 +97,7 @@ void Link::enable_trace(bool on) {
 const std::vector<PacketEvent>& Link::trace() const {
   if (!run_.active || !tracing_) return trace_;
   trace_view_ = trace_;
-  run_edges(trace_view_, kernel_.now());
+  run_edges(trace_view_, kernel_.now(), kernel_.ordinary_events_done());
   return trace_view_;
 }
 
@@ -284,12 +284,12 @@ void Link::skip_to(std::uint32_t k) {
 // Byte first + k starts at start + k step; its ack runs from ack_delay_ after that for
 // ack_time_, its data packet for data_time_. The first byte's start is already in trace_; the
 // last byte's data end comes after the run.
-void Link::run_edges(std::vector<PacketEvent>& out, sim::Time t) const {
+void Link::run_edges(std::vector<PacketEvent>& out, sim::Time t, bool start_at_t) const {
   const std::uint64_t message = senders_[index(run_.from)].message;
   const std::size_t from = out.size();
   for (std::uint32_t k = 0; k < run_.length; ++k) {
     const sim::Time ds = run_.start + run_.step * k;
-    if (ds > t) break;
+    if (ds > t || (ds == t && k > 0 && !start_at_t)) break;
     const std::uint32_t byte = run_.first + k;
     if (k > 0) out.push_back(PacketEvent{ds, run_.from, PacketEvent::Kind::data_start, byte, message});
     // The last byte's ack is the run's too (its event is at the ack's end); its data end is not.

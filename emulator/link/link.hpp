@@ -232,8 +232,9 @@ class Link {
   void materialize();             // end the run at now, replaying its events up to now
   sim::Time run_last_start() const { return run_.start + run_.step * (run_.length - 1); }
   void skip_to(std::uint32_t k);  // closed form: the state as byte first + k starts
-  // The run's packet edges up to t that are not yet in trace_, and its packets ended by now.
-  void run_edges(std::vector<PacketEvent>& out, sim::Time t) const;
+  // The run's packet edges up to t that are not yet in trace_ (a byte starting at t only if
+  // start_at_t: it starts in a late arbitration), and its packets ended by now.
+  void run_edges(std::vector<PacketEvent>& out, sim::Time t, bool start_at_t = true) const;
   std::uint64_t run_data_ended() const;
   std::uint64_t run_acks_ended() const;
 

@@ -478,6 +478,64 @@ TEST_CASE("both directions streaming at once, with held bytes and ALT receivers:
                                                  << " of 200 ended idle (ALT race)");
 }
 
+namespace {
+void stop_kernel(void* k, std::uint64_t) { static_cast<sim::Kernel*>(k)->stop(); }
+
+// The frozen-run scenario below: A's sender (high) computes 40 cycles, so B's byte is held
+// before A's first byte starts; A's receiver (low) gets the CPU when the sender blocks in its
+// out, and computes until its in instruction ends 184 cycles later. Optionally interrupted once
+// from outside run() at an exact instant of the run and switched to the detailed mode there.
+enum class Interrupt { none, stop_at_tie, limit_at_fifth_byte };
+struct Interrupted {
+  std::vector<PacketEvent> trace;
+  Time a_sent, b_sent, a_received, b_received;
+  bool ordinary_events_done = false;  // at the interruption
+  std::size_t a_starts = 0;           // A's data packets started by then
+  std::uint64_t link_events = 0;
+  Time first;  // when A's out instruction ends: its first byte starts
+  bool operator==(const Interrupted& o) const {
+    return std::tie(trace, a_sent, b_sent, a_received, b_received) ==
+           std::tie(o.trace, o.a_sent, o.b_sent, o.a_received, o.b_received);
+  }
+};
+
+Interrupted run_interrupted(bool detailed, Interrupt how) {
+  sim::Kernel k;
+  Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
+  Link l(k, "A.0-B.0", 20, detailed);
+  l.enable_trace();
+  Channel<Bytes<64>> ab("ab");
+  Channel<Bytes<2>> ba("ba");
+  l.connect(Side::a, ab);
+  l.connect(Side::b, ba);
+  Interrupted r;
+  Bytes<2> at_a{};
+  Bytes<64> at_b{};
+  const std::uint64_t delay = 40, to_tie = 184 - a.cycles(Operation::input, 2);
+  const Time first = r.first = Time::at(a.clock().cycles(delay) + cost(a, Operation::output, 64));
+  const Time tie = first + half_bits(l, 23) * 16, fifth = first + half_bits(l, 23) * 5;
+  if (how == Interrupt::stop_at_tie) k.call_at(tie, &stop_kernel, &k);
+  launch(b, "out ba", [&](Process& p) { return output_once(p, ba, pattern<2>(3), r.b_sent); }, Priority::high);
+  launch(b, "in ab", [&](Process& p) { return input_once(p, ab, at_b, r.b_received); });
+  launch(a, "out ab", [&](Process& p) { return output_once(p, ab, pattern<64>(), r.a_sent, delay); }, Priority::high);
+  launch(a, "in ba", [&](Process& p) { return input_once(p, ba, at_a, r.a_received, to_tie); });
+  if (how != Interrupt::none) {
+    const sim::Kernel::Outcome o = how == Interrupt::stop_at_tie ? k.run() : k.run(fifth);
+    CHECK(o == (how == Interrupt::stop_at_tie ? sim::Kernel::Outcome::stopped : sim::Kernel::Outcome::time_limit));
+    CHECK(k.now() == (how == Interrupt::stop_at_tie ? tie : fifth));
+    r.ordinary_events_done = k.ordinary_events_done();
+    for (const PacketEvent& e : l.trace()) r.a_starts += e.kind == Kind::data_start && e.from == Side::a;
+    l.set_detailed(true);
+  }
+  REQUIRE(k.run() == sim::Kernel::Outcome::finished);
+  CHECK(at_a == pattern<2>(3));
+  CHECK(at_b == pattern<64>());
+  r.trace = l.trace();
+  r.link_events = l.kernel_events();
+  return r;
+}
+}  // namespace
+
 // A run while the opposite direction is frozen, and the tie that ends it. B outputs 2 bytes to
 // A, whose receiving process inputs late, so B's first byte waits in A's one-byte buffer and
 // B's sender waits for its ack. Meanwhile A outputs 64 bytes to B, whose receiver is inputting:
@@ -490,48 +548,8 @@ TEST_CASE("both directions streaming at once, with held bytes and ALT receivers:
 TEST_CASE("a run while the opposite direction is frozen by a held byte ends exactly at the input that acknowledges "
           "it, the ack winning the tie",
           "[link][fast]") {
-  struct Result {
-    std::vector<PacketEvent> trace;
-    Time a_sent, b_sent, a_received, b_received;
-    Bytes<2> at_a{};
-    Bytes<64> at_b{};
-    std::uint64_t link_events = 0;
-    Time a_out;  // when A's out instruction ends: its first byte starts
-  };
-  auto run = [](bool detailed) {
-    sim::Kernel k;
-    Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
-    Link l(k, "A.0-B.0", 20, detailed);
-    l.enable_trace();
-    Channel<Bytes<64>> ab("ab");
-    Channel<Bytes<2>> ba("ba");
-    l.connect(Side::a, ab);
-    l.connect(Side::b, ba);
-    Result r;
-    // A's sender (high) computes 40 cycles, so B's byte is held before A's first byte starts;
-    // A's receiver (low) gets the CPU when the sender blocks in its out, and computes until its
-    // in instruction ends 184 cycles later.
-    const std::uint64_t delay = 40, to_tie = 184 - a.cycles(Operation::input, 2);
-    r.a_out = Time::at(a.clock().cycles(delay) + cost(a, Operation::output, 64));
-    launch(b, "out ba", [&](Process& p) { return output_once(p, ba, pattern<2>(3), r.b_sent); }, Priority::high);
-    launch(b, "in ab", [&](Process& p) { return input_once(p, ab, r.at_b, r.b_received); });
-    launch(a, "out ab", [&](Process& p) { return output_once(p, ab, pattern<64>(), r.a_sent, delay); }, Priority::high);
-    launch(a, "in ba", [&](Process& p) { return input_once(p, ba, r.at_a, r.a_received, to_tie); });
-    REQUIRE(k.run() == sim::Kernel::Outcome::finished);
-    r.trace = l.trace();
-    r.link_events = l.kernel_events();
-    return r;
-  };
-  const Result d = run(true), f = run(false);
-  for (const Result* r : {&d, &f}) {
-    CHECK(r->at_a == pattern<2>(3));
-    CHECK(r->at_b == pattern<64>());
-  }
-  CHECK(f.trace == d.trace);
-  CHECK(f.a_received == d.a_received);
-  CHECK(f.b_sent == d.b_sent);
-  CHECK(f.a_sent == d.a_sent);
-  CHECK(f.b_received == d.b_received);
+  const Interrupted d = run_interrupted(true, Interrupt::none), f = run_interrupted(false, Interrupt::none);
+  CHECK(f == d);
   CHECK(f.link_events * 4 < d.link_events);
 
   sim::Kernel k;
@@ -546,9 +564,9 @@ TEST_CASE("a run while the opposite direction is frozen by a held byte ends exac
   const std::vector<Time> a_data = starts(Side::a, Kind::data_start), b_acked = starts(Side::b, Kind::ack_start);
   REQUIRE(a_data.size() == 64);
   REQUIRE(b_acked.size() == 2);
-  CHECK(a_data[0] == f.a_out);
-  for (std::size_t i = 1; i <= 15; ++i) CHECK(a_data[i] == f.a_out + half_bits(ref, 23) * static_cast<std::int64_t>(i));
-  const Time tie = f.a_out + half_bits(ref, 23) * 16;
+  CHECK(a_data[0] == f.first);
+  for (std::size_t i = 1; i <= 15; ++i) CHECK(a_data[i] == f.first + half_bits(ref, 23) * static_cast<std::int64_t>(i));
+  const Time tie = f.first + half_bits(ref, 23) * 16;
   CHECK(b_acked[0] == tie);                        // the held byte's ack first ...
   CHECK(a_data[16] == tie + half_bits(ref, 4));   // ... then A's byte 16, once the ack has ended
 }
@@ -628,93 +646,31 @@ TEST_CASE("processes woken by two links at the same instant run in the same orde
   CHECK(same_instant > 0);  // the case the test is about occurs
 }
 
-namespace {
-void stop_kernel(void* k, std::uint64_t) { static_cast<sim::Kernel*>(k)->stop(); }
-}  // namespace
 
-// The frozen-run tie above, stopped by Kernel::stop() at the tie instant, before the input's
-// event, then switched to the detailed mode from outside run(): the byte due at that instant
-// has not started (the late arbitration has not run), so the held byte's ack still goes first
-// and the run ends as if never stopped.
+// Stopped by Kernel::stop() at the tie instant, before the input's event: the byte due then has
+// not started (its late arbitration has not run), so the held byte's ack still goes first and
+// the run ends as if never stopped.
 TEST_CASE("a run switched to the detailed mode after stop() at a byte's start continues exactly", "[link][fast]") {
-  auto run = [](bool detailed, bool stop_and_switch) {
-    sim::Kernel k;
-    Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
-    Link l(k, "A.0-B.0", 20, detailed);
-    l.enable_trace();
-    Channel<Bytes<64>> ab("ab");
-    Channel<Bytes<2>> ba("ba");
-    l.connect(Side::a, ab);
-    l.connect(Side::b, ba);
-    Time a_sent, b_sent, a_received, b_received;
-    Bytes<2> at_a{};
-    Bytes<64> at_b{};
-    const std::uint64_t delay = 40, to_tie = 184 - a.cycles(Operation::input, 2);
-    const Time tie = Time::at(a.clock().cycles(delay) + cost(a, Operation::output, 64)) + half_bits(l, 23) * 16;
-    if (stop_and_switch) k.call_at(tie, &stop_kernel, &k);
-    launch(b, "out ba", [&](Process& p) { return output_once(p, ba, pattern<2>(3), b_sent); }, Priority::high);
-    launch(b, "in ab", [&](Process& p) { return input_once(p, ab, at_b, b_received); });
-    launch(a, "out ab", [&](Process& p) { return output_once(p, ab, pattern<64>(), a_sent, delay); }, Priority::high);
-    launch(a, "in ba", [&](Process& p) { return input_once(p, ba, at_a, a_received, to_tie); });
-    sim::Kernel::Outcome o = k.run();
-    if (stop_and_switch) {
-      REQUIRE(o == sim::Kernel::Outcome::stopped);
-      CHECK(k.now() == tie);
-      CHECK_FALSE(k.ordinary_events_done());  // the input's event at the tie is still queued
-      l.set_detailed(true);
-      o = k.run();
-    }
-    REQUIRE(o == sim::Kernel::Outcome::finished);
-    return std::make_tuple(l.trace(), a_received, b_sent, b_received, a_sent);
-  };
-  const auto reference = run(true, false);
-  CHECK(run(true, true) == reference);
-  CHECK(run(false, true) == reference);
-}
-
-// The same frozen run, stopped by run(limit) exactly at a byte's start (everything at that
-// instant has run, its late arbitration included, so the byte has started) and switched to the
-// detailed mode from outside run(): it continues as if never stopped.
-TEST_CASE("a run switched to the detailed mode after run(limit) stops at a byte's start continues exactly",
-          "[link][fast]") {
-  auto run = [](bool detailed, bool limit_and_switch) {
-    sim::Kernel k;
-    Processor a(k, "A", Clock::mhz20()), b(k, "B", Clock::mhz20());
-    Link l(k, "A.0-B.0", 20, detailed);
-    l.enable_trace();
-    Channel<Bytes<64>> ab("ab");
-    Channel<Bytes<2>> ba("ba");
-    l.connect(Side::a, ab);
-    l.connect(Side::b, ba);
-    Time a_sent, b_sent, a_received, b_received;
-    Bytes<2> at_a{};
-    Bytes<64> at_b{};
-    const std::uint64_t delay = 40, to_tie = 184 - a.cycles(Operation::input, 2);
-    const Time fifth = Time::at(a.clock().cycles(delay) + cost(a, Operation::output, 64)) + half_bits(l, 23) * 5;
-    launch(b, "out ba", [&](Process& p) { return output_once(p, ba, pattern<2>(3), b_sent); }, Priority::high);
-    launch(b, "in ab", [&](Process& p) { return input_once(p, ab, at_b, b_received); });
-    launch(a, "out ab", [&](Process& p) { return output_once(p, ab, pattern<64>(), a_sent, delay); }, Priority::high);
-    launch(a, "in ba", [&](Process& p) { return input_once(p, ba, at_a, a_received, to_tie); });
-    std::size_t starts_at_limit = 0;
-    if (limit_and_switch) {
-      REQUIRE(k.run(fifth) == sim::Kernel::Outcome::time_limit);
-      CHECK(k.now() == fifth);
-      CHECK(k.ordinary_events_done());
-      for (const PacketEvent& e : l.trace()) starts_at_limit += e.kind == Kind::data_start && e.from == Side::a;
-      l.set_detailed(true);
-    }
-    REQUIRE(k.run() == sim::Kernel::Outcome::finished);
-    return std::make_tuple(l.trace(), a_received, b_sent, b_received, a_sent, starts_at_limit);
-  };
-  const auto reference = run(true, false);
+  const Interrupted reference = run_interrupted(true, Interrupt::none);
   for (const bool detailed : {true, false}) {
     CAPTURE(detailed);
-    const auto r = run(detailed, true);
-    CHECK(std::get<5>(r) == 6);  // bytes 0 to 5 of A's message have started at the limit
-    CHECK(std::get<0>(r) == std::get<0>(reference));
-    CHECK(std::get<1>(r) == std::get<1>(reference));
-    CHECK(std::get<2>(r) == std::get<2>(reference));
-    CHECK(std::get<3>(r) == std::get<3>(reference));
-    CHECK(std::get<4>(r) == std::get<4>(reference));
+    const Interrupted r = run_interrupted(detailed, Interrupt::stop_at_tie);
+    CHECK_FALSE(r.ordinary_events_done);  // the input's event at the tie is still queued
+    CHECK(r.a_starts == 16);              // bytes 0 to 15; byte 16 waits for the ack
+    CHECK(r == reference);
+  }
+}
+
+// Stopped by run(limit) exactly at a byte's start: everything at that instant has run, its late
+// arbitration included, so the byte has started.
+TEST_CASE("a run switched to the detailed mode after run(limit) stops at a byte's start continues exactly",
+          "[link][fast]") {
+  const Interrupted reference = run_interrupted(true, Interrupt::none);
+  for (const bool detailed : {true, false}) {
+    CAPTURE(detailed);
+    const Interrupted r = run_interrupted(detailed, Interrupt::limit_at_fifth_byte);
+    CHECK(r.ordinary_events_done);
+    CHECK(r.a_starts == 6);  // bytes 0 to 5
+    CHECK(r == reference);
   }
 }

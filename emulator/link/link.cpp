@@ -237,11 +237,8 @@ void Link::materialize() {
   replaying_ = false;
   run_.active = false;
   std::sort(pending_.begin(), pending_.end(), [](const Pending& x, const Pending& y) { return x.seq < y.seq; });
-  for (const Pending& e : pending_) {
-    ++kernel_events_;
-    if (e.late) kernel_.call_late_at(e.at, e.fn, this, e.arg, e.guard);
-    else kernel_.call_at(e.at, e.fn, this, e.arg, e.guard);
-  }
+  // The run has ended, so schedule() hands them to the kernel (it leaves pending_ alone).
+  for (const Pending& e : pending_) schedule(e.at, e.fn, e.arg, e.guard, e.late);
   pending_.clear();
 }
 
@@ -337,9 +334,8 @@ Link::Direction::Direction(Link& link, Side from)
 
 const std::string& Link::Direction::wait_name(const occam::ChannelBase& c) {
   const std::string& name = c.name();
-  if (channel_name_length_ != name.size() || wait_name_.compare(0, name.size(), name) != 0 || wait_name_.empty()) {
+  if (wait_name_.size() != name.size() + route_.size() || wait_name_.compare(0, name.size(), name) != 0) {
     wait_name_ = name + route_;
-    channel_name_length_ = name.size();
   }
   return wait_name_;
 }

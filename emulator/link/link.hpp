@@ -136,8 +136,7 @@ class Link {
     Link& link_;
     Side from_;
     std::string route_;  // " over link <name> (a->b)"
-    std::string wait_name_;
-    std::size_t channel_name_length_ = 0;
+    std::string wait_name_;  // the last channel's name + route_
   };
 
   // The wire driven by one side: at most one data packet (its own) and one ack (for the other

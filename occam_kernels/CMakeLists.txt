@@ -1,4 +1,8 @@
+# The shipped kernels: the paper's controller, the INMOS maths library, the robot, and the
+# programs that map any registered controller (single, pipeline, farm).
 add_library(t800emu_kernels STATIC
-  controller_2dof.cpp control_loop.cpp inmos_maths.cpp inmos_maths_real64.cpp
-  robot_parameters.cpp robot_plant.cpp programs.cpp pipeline.cpp operations.cpp farm.cpp)
-target_link_libraries(t800emu_kernels PUBLIC t800emu_net)
+  controllers/controller_2dof.cpp controllers/operations.cpp controllers/paper_2dof.cpp
+  maths/inmos_maths.cpp maths/inmos_maths_real64.cpp
+  robot/robot_plant.cpp
+  programs/periodic.cpp programs/single.cpp programs/pipeline.cpp programs/farm.cpp programs/shipped.cpp)
+target_link_libraries(t800emu_kernels PUBLIC t800emu_session)

@@ -3,8 +3,9 @@ file(READ ${PROJECT_SOURCE_DIR}/topologies/single.top T800EMU_SINGLE_TOP)
 configure_file(app/default_topology.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_topology.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/topologies/single.top)
 
-add_library(t800emu_app STATIC app/run.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_topology.cpp)
-target_link_libraries(t800emu_app PUBLIC t800emu_kernels t800emu_report)
+# The command line's own pieces: the embedded default topology.
+add_library(t800emu_app STATIC ${CMAKE_CURRENT_BINARY_DIR}/default_topology.cpp)
+target_link_libraries(t800emu_app PUBLIC t800emu_kernels t800emu_session)
 
 add_executable(t800emu t800emu.cpp)
 target_link_libraries(t800emu PRIVATE t800emu_app Boost::program_options)

@@ -26,8 +26,10 @@
 
 #include "emulator/net/network.hpp"
 #include "emulator/net/topology.hpp"
-#include "occam_kernels/programs.hpp"
-#include "tools/app/run.hpp"
+#include "occam_kernels/programs/programs.hpp"
+#include "emulator/session/scenario.hpp"
+#include "occam_kernels/programs/shipped.hpp"
+#include "tools/app/default_topology.hpp"
 
 using namespace t800emu;
 
@@ -61,17 +63,14 @@ long peak_resident_bytes() {
 
 // Besides the speed, what each period costs the host: kernel events (of which link events) and
 // link messages, which do not depend on the load.
-int speed(std::uint64_t periods, const std::vector<std::string>& files) {
+int speed(const session::Registry& registry, std::uint64_t periods, const std::vector<std::string>& files) {
   fmt::print("{:<34} {:>8} {:>11} {:>12} {:>9} {:>15} {:>10}\n", "topology", "periods", "periods/s", "x real time",
              "peak RSS", "events/period", "link msgs");
   for (const auto& f : files) {
-    const net::Topology t = load(f);
-    app::HostCounters c;
-    app::RunOptions o;
-    o.periods = periods;
-    o.counters = &c;
+    session::HostCounters c;
+    session::Scenario scenario{load(f), {{"periods", std::to_string(periods), {"command line"}, {"command line"}}}, false, &c};
     const auto start = std::chrono::steady_clock::now();
-    const report::RunSummary s = app::run_topology(t, o);
+    const report::RunSummary s = session::run(registry, scenario);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double rate = static_cast<double>(s.periods) / wall;
     const double n = s.periods > 0 ? static_cast<double>(s.periods) : 1.0;
@@ -87,21 +86,11 @@ int speed(std::uint64_t periods, const std::vector<std::string>& files) {
 // live for the whole run, so whatever a period leaves behind adds up between the samples.
 // Settings are the defaults (REAL32, trig once, parameters as VAL) with the topology's
 // PARAM period.us, as the shipped topologies use.
-int soak(std::uint64_t periods, std::uint64_t every, const std::string& file) {
-  const net::Topology t = load(file);
-  kernels::ControlLoopConfig loop;
-  loop.periods = periods;
-  if (const net::ParamSpec* p = t.find_param("period.us")) {
-    std::uint64_t us = 0;
-    if (!parse_count(p->value.c_str(), us)) {
-      throw net::TopologyError(p->where, fmt::format("PARAM period.us: '{}' is not a whole number", p->value));
-    }
-    loop.options.period_s = static_cast<double>(us) * 1e-6;
-  }
-  net::Network network(t);
-  kernels::ControlRecord record;
-  const auto program = kernels::build_program(t, network, loop, record);
-  const auto period_ps = static_cast<std::int64_t>(loop.options.period_s * 1e12 + 0.5);
+int soak(const session::Registry& registry, std::uint64_t periods, std::uint64_t every, const std::string& file) {
+  const session::Scenario scenario{load(file), {{"periods", std::to_string(periods), {"command line"}, {"command line"}}}};
+  session::Session run(registry, scenario);
+  net::Network& network = run.network();
+  const auto period_ps = static_cast<std::int64_t>(run.period_s() * 1e12 + 0.5);
 
   fmt::print("soak: {} - {} periods of {} us, a sample every {} periods\n",
              file.empty() ? "single.top (embedded)" : file, periods, period_ps / 1'000'000, every);
@@ -109,7 +98,7 @@ int soak(std::uint64_t periods, std::uint64_t every, const std::string& file) {
   const auto start = std::chrono::steady_clock::now();
   auto sample = [&] {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    fmt::print("{:>12} {:>14.3f} {:>9.1f} MB {:>11.1f} MB {:>10.1f}\n", record.periods,
+    fmt::print("{:>12} {:>14.3f} {:>9.1f} MB {:>11.1f} MB {:>10.1f}\n", run.record().periods,
                network.kernel().now().since_start().as_s(), megabytes(resident_bytes()),
                megabytes(peak_resident_bytes()), wall);
     std::fflush(stdout);
@@ -118,7 +107,7 @@ int soak(std::uint64_t periods, std::uint64_t every, const std::string& file) {
   for (std::uint64_t done = every;; done += every) {
     // A little past the K-th period's start, so that period has been recorded.
     const auto limit = sim::Time::at(sim::Duration::ps(static_cast<std::int64_t>(done) * period_ps + period_ps / 2));
-    const sim::Kernel::Outcome outcome = network.kernel().run(limit);
+    const sim::Kernel::Outcome outcome = run.advance(limit);
     sample();
     if (outcome == sim::Kernel::Outcome::finished) return 0;
     if (outcome != sim::Kernel::Outcome::time_limit) {
@@ -146,15 +135,17 @@ int main(int argc, char** argv) {
     }
   }
   if (files.empty()) files.push_back("");
+  session::Registry registry;
+  kernels::register_shipped(registry);
   try {
     if (soak_periods > 0) {
       if (files.size() != 1) {
         fmt::print(stderr, "t800emu-bench: --soak takes one topology\n");
         return 2;
       }
-      return soak(soak_periods, every > 0 ? every : std::max<std::uint64_t>(soak_periods / 10, 1), files[0]);
+      return soak(registry, soak_periods, every > 0 ? every : std::max<std::uint64_t>(soak_periods / 10, 1), files[0]);
     }
-    return speed(periods, files);
+    return speed(registry, periods, files);
   } catch (const std::exception& e) {
     fmt::print(stderr, "t800emu-bench: {}\n", e.what());
     return 1;

@@ -21,7 +21,12 @@
 #include "emulator/report/comparison.hpp"
 #include "emulator/report/run_summary.hpp"
 #include "emulator/t800/cost_table.hpp"
-#include "tools/app/run.hpp"
+#include "emulator/program/precedence_graph.hpp"
+#include "emulator/session/scenario.hpp"
+#include "occam_kernels/programs/shipped.hpp"
+#include "tools/app/default_topology.hpp"
+
+#include <nlohmann/json.hpp>
 
 namespace po = boost::program_options;
 using namespace t800emu;
@@ -35,6 +40,8 @@ constexpr double kMinMaxTimeS = 1e-6, kMaxMaxTimeS = 1e5;
 
 const char* kUsage = R"(usage: t800emu [run] [TOPOLOGY] [options]
        t800emu compare TOPOLOGY TOPOLOGY... [options]
+       t800emu graph [TOPOLOGY] [--format text|json|dot]
+       t800emu kernels [--format text|json]
        t800emu costs
        t800emu --help | --version
 
@@ -44,7 +51,13 @@ the 2-DOF inverse-dynamics controller on one T800-20 with on-chip RAM, 1 ms peri
   run TOPOLOGY   emulate the network a topology file describes and report its timings
   compare A B... run each topology with the same options; one table, the speedup of each
                  relative to the first (worst latency) and a one-line conclusion
+  graph          the precedence graph of the topology's controller (the paper's section 4.2):
+                 levels as soon as possible, cycles per operation, critical path, parallelism
+  kernels        the registered programs and controllers with their parameters
   costs          print the T800 cost table (every cycle count and its source)
+
+Any parameter of the program or its controller (t800emu kernels lists them) can be set with
+--param NAME=VALUE, as a topology's PARAM line would; the command line wins.
 )";
 
 // Writes the whole text to path, or nothing: a temporary file in the same folder, then rename.
@@ -81,18 +94,18 @@ bool write_whole(const std::string& path, const std::string& text, std::string& 
 // user wrote it (program_options would read "-1" into an unsigned as 18446744073709551615).
 bool parse_periods(const std::string& text, std::uint64_t& periods, std::string& error) {
   const auto out_of_range = [&] {
-    error = fmt::format("--periods {} is out of range (expected 1 .. {})", text, app::kMaxPeriods);
+    error = fmt::format("--periods {} is out of range (expected 1 .. {})", text, session::kMaxPeriods);
     return false;
   };
   const std::size_t sign = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
   if (sign == text.size() || text.find_first_not_of("0123456789", sign) != std::string::npos) {
-    error = fmt::format("--periods '{}' is not a whole number (expected 1 .. {})", text, app::kMaxPeriods);
+    error = fmt::format("--periods '{}' is not a whole number (expected 1 .. {})", text, session::kMaxPeriods);
     return false;
   }
   if (text[0] == '-') return out_of_range();  // -0 included: 0 is out of range too
   std::uint64_t value = 0;
   const auto [end, ec] = std::from_chars(text.data() + sign, text.data() + text.size(), value);
-  if (ec != std::errc{} || end != text.data() + text.size() || value < 1 || value > app::kMaxPeriods) {
+  if (ec != std::errc{} || end != text.data() + text.size() || value < 1 || value > session::kMaxPeriods) {
     return out_of_range();
   }
   periods = value;
@@ -127,6 +140,60 @@ std::string cost_table_text() {
   return out;
 }
 
+std::string parameter_row(const program::ParameterSpec& p) {
+  std::string def = p.default_value + (p.unit.empty() || p.kind == program::ParameterSpec::Kind::choice ? "" : " " + p.unit);
+  return fmt::format("    {:<14} {:<26} default {:<12} {}\n", p.name, p.range_text(), def, p.doc);
+}
+
+nlohmann::ordered_json parameters_json(const std::vector<program::ParameterSpec>& specs) {
+  auto out = nlohmann::ordered_json::array();
+  for (const auto& p : specs) {
+    nlohmann::ordered_json o;
+    o["name"] = p.name;
+    o["kind"] = p.kind == program::ParameterSpec::Kind::number ? "number" : p.kind == program::ParameterSpec::Kind::count ? "count" : "choice";
+    o["unit"] = p.unit;
+    if (p.kind == program::ParameterSpec::Kind::choice) o["choices"] = p.choices;
+    else {
+      o["minimum"] = p.minimum;
+      o["maximum"] = p.maximum;
+    }
+    o["default"] = p.default_value;
+    o["doc"] = p.doc;
+    out.push_back(o);
+  }
+  return out;
+}
+
+std::string kernels_text(const session::Registry& registry, bool json) {
+  if (json) {
+    nlohmann::ordered_json j;
+    auto& programs = j["programs"] = nlohmann::ordered_json::array();
+    for (const auto& p : registry.programs()) {
+      auto params = session::session_parameters(p.periodic);
+      params.insert(params.end(), p.parameters.begin(), p.parameters.end());
+      programs.push_back({{"name", p.name}, {"doc", p.doc}, {"uses_controller", p.uses_controller}, {"parameters", parameters_json(params)}});
+    }
+    auto& controllers = j["controllers"] = nlohmann::ordered_json::array();
+    for (const auto& c : registry.controllers()) {
+      controllers.push_back({{"name", c->name()}, {"doc", c->doc()}, {"parameters", parameters_json(c->parameters())}});
+    }
+    return j.dump(2) + "\n";
+  }
+  std::string out = "programs (PROGRAM name; PARAM controller picks the controller of those that run one)\n";
+  for (const auto& p : registry.programs()) {
+    out += fmt::format("  {}: {}{}\n", p.name, p.doc, p.uses_controller ? " [runs a controller]" : "");
+    auto params = session::session_parameters(p.periodic);
+    params.insert(params.end(), p.parameters.begin(), p.parameters.end());
+    for (const auto& q : params) out += parameter_row(q);
+  }
+  out += "\ncontrollers (PARAM controller = NAME)\n";
+  for (const auto& c : registry.controllers()) {
+    out += fmt::format("  {}: {}\n", c->name(), c->doc());
+    for (const auto& q : c->parameters()) out += parameter_row(q);
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,7 +205,8 @@ int main(int argc, char** argv) {
       ("precision", po::value<std::string>(), "REAL32 or REAL64")
       ("trig", po::value<std::string>(), "once (trigonometric values once, in level 1) or where-written")
       ("parameters", po::value<std::string>(), "VAL (robot parameters are constants) or variables")
-      ("format", po::value<std::string>()->default_value("text"), "text or json")
+      ("param", po::value<std::vector<std::string>>(), "NAME=VALUE: set a program or controller parameter (repeatable)")
+      ("format", po::value<std::string>()->default_value("text"), "text or json (graph: also dot)")
       ("output,o", po::value<std::string>(), "write the report to this file (whole or not at all)")
       ("max-time", po::value<std::string>(), "stop the emulation at this many emulated seconds");
   po::options_description hidden;
@@ -169,18 +237,22 @@ int main(int argc, char** argv) {
   std::vector<std::string> words;
   if (vm.count("words")) words = vm["words"].as<std::vector<std::string>>();
   std::string command = "run";
-  if (!words.empty() && (words[0] == "run" || words[0] == "costs" || words[0] == "compare")) {
+  if (!words.empty() && (words[0] == "run" || words[0] == "costs" || words[0] == "compare" || words[0] == "graph" ||
+                         words[0] == "kernels")) {
     command = words[0];
     words.erase(words.begin());
   } else if (words.size() > 1) {  // "t800emu FILE" runs FILE; two words start with a command
-    fmt::print(stderr, "t800emu: error: unknown command '{}' (expected run, compare or costs)\n", words[0]);
+    fmt::print(stderr, "t800emu: error: unknown command '{}' (expected run, compare, graph, kernels or costs)\n", words[0]);
     return kUsageError;
   }
   const std::string format = vm["format"].as<std::string>();
-  if (format != "text" && format != "json") {
-    fmt::print(stderr, "t800emu: error: --format '{}' is not known (expected text or json)\n", format);
+  if (format != "text" && format != "json" && !(command == "graph" && format == "dot")) {
+    fmt::print(stderr, "t800emu: error: --format '{}' is not known (expected text or json{})\n", format,
+               command == "graph" ? " or dot" : "");
     return kUsageError;
   }
+  session::Registry registry;
+  kernels::register_shipped(registry);
 
   std::string text;
   if (command == "costs") {
@@ -189,8 +261,18 @@ int main(int argc, char** argv) {
       return kUsageError;
     }
     text = cost_table_text();
+  } else if (command == "kernels") {
+    if (!words.empty()) {
+      fmt::print(stderr, "t800emu: error: kernels takes no arguments\n");
+      return kUsageError;
+    }
+    text = kernels_text(registry, format == "json");
   } else {
-    if (command == "run" && words.size() > 1) {
+    if ((command == "run" || command == "graph") && words.size() > 1) {
+      if (command == "graph") {
+        fmt::print(stderr, "t800emu: error: graph takes one topology file, got {}\n", words.size());
+        return kUsageError;
+      }
       fmt::print(stderr, "t800emu: error: run takes one topology file, got {} (to set several side by side: t800emu compare)\n", words.size());
       return kUsageError;
     }
@@ -198,7 +280,10 @@ int main(int argc, char** argv) {
       fmt::print(stderr, "t800emu: error: compare takes two or more topology files, got {}\n", words.size());
       return kUsageError;
     }
-    app::RunOptions options;
+    std::vector<program::ParameterSetting> settings;
+    const auto set = [&settings](const std::string& name, const std::string& value) {
+      settings.push_back({name, value, {"command line"}, {"command line"}});
+    };
     std::string error;
     if (vm.count("periods")) {
       std::uint64_t periods = 0;
@@ -206,18 +291,28 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "t800emu: error: {}\n", error);
         return kUsageError;
       }
-      options.periods = periods;
+      set("periods", std::to_string(periods));
     }
-    if (vm.count("precision")) options.precision = vm["precision"].as<std::string>();
-    if (vm.count("trig")) options.trig = vm["trig"].as<std::string>();
-    if (vm.count("parameters")) options.parameters = vm["parameters"].as<std::string>();
+    if (vm.count("precision")) set("precision", vm["precision"].as<std::string>());
+    if (vm.count("trig")) set("trig", vm["trig"].as<std::string>());
+    if (vm.count("parameters")) set("parameters", vm["parameters"].as<std::string>());
     if (vm.count("max-time")) {
       double seconds = 0;
       if (!parse_max_time(vm["max-time"].as<std::string>(), seconds, error)) {
         fmt::print(stderr, "t800emu: error: {}\n", error);
         return kUsageError;
       }
-      options.max_time_s = seconds;
+      set("max.time.s", vm["max-time"].as<std::string>());
+    }
+    if (vm.count("param")) {
+      for (const auto& p : vm["param"].as<std::vector<std::string>>()) {
+        const auto eq = p.find('=');
+        if (eq == std::string::npos || eq == 0) {
+          fmt::print(stderr, "t800emu: error: --param '{}' is not NAME=VALUE\n", p);
+          return kUsageError;
+        }
+        set(p.substr(0, eq), p.substr(eq + 1));
+      }
     }
     std::string current;  // the topology being emulated, for messages
     try {
@@ -226,23 +321,32 @@ int main(int argc, char** argv) {
         std::vector<net::Topology> topologies;
         for (const auto& w : words) topologies.push_back(net::load_topology(w));
         std::vector<report::RunSummary> runs;
-        for (const auto& t : topologies) {
+        for (auto& t : topologies) {
           current = t.file;
-          runs.push_back(app::run_topology(t, options));
+          runs.push_back(session::run(registry, session::Scenario{std::move(t), settings}));
         }
         const auto compared = report::compare(std::move(runs));
         text = format == "json" ? report::format_comparison_json(compared) : report::format_comparison_text(compared);
       } else {
-        const net::Topology topology = words.empty()
-                                           ? net::parse_topology(app::default_topology_text(), app::kDefaultTopologyName)
-                                           : net::load_topology(words[0]);
-        const report::RunSummary summary = app::run_topology(topology, options);
-        text = format == "json" ? report::format_json(summary) : report::format_text(summary);
+        net::Topology topology = words.empty() ? net::parse_topology(app::default_topology_text(), app::kDefaultTopologyName)
+                                               : net::load_topology(words[0]);
+        const session::Scenario scenario{std::move(topology), settings};
+        if (command == "graph") {
+          const auto g = session::graph(registry, scenario);
+          text = program::format_graph(g.shape, g.graph,
+                                       format == "json"  ? program::GraphFormat::json
+                                       : format == "dot" ? program::GraphFormat::dot
+                                                         : program::GraphFormat::text,
+                                       g.grade);
+        } else {
+          const report::RunSummary summary = session::run(registry, scenario);
+          text = format == "json" ? report::format_json(summary) : report::format_text(summary);
+        }
       }
     } catch (const net::TopologyError& e) {
       fmt::print(stderr, "{}\n", e.what());
       return kUsageError;
-    } catch (const app::EmulationError& e) {
+    } catch (const session::EmulationError& e) {
       std::string_view message = e.what();  // may end with the list of blocked processes
       while (!message.empty() && message.back() == '\n') message.remove_suffix(1);
       if (command == "compare") fmt::print(stderr, "t800emu: {}: {}\n", current, message);

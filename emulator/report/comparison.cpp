@@ -62,8 +62,8 @@ std::string format_comparison_text(const std::vector<ComparedRun>& runs) {
   std::string out;
   if (runs.empty()) return out;
   const auto& first = runs.front().run;
-  out += fmt::format("t800emu {} - compare ({}, trig {}, parameters as {}; speedup relative to {})\n\n", first.version,
-                     first.precision, first.trig, first.parameters, short_name(first.topology));
+  out += fmt::format("t800emu {} - compare ({}{}speedup relative to {})\n\n", first.version, first.description,
+                     first.description.empty() ? "" : "; ", short_name(first.topology));
   out += fmt::format("{:<16} {:<9} {:>5}  {:>12}  {:>12}  {:>10}  {:>13}  {:>8}  {:>7}\n", "topology", "program", "cpus",
                      "latency (us)", "mean (us)", "periods/s", "deadline", "speedup", "comm.");
   for (const auto& c : runs) {
@@ -96,7 +96,7 @@ std::string format_comparison_json(const std::vector<ComparedRun>& runs) {
     o["speedup"] = c.speedup;
     o["communication_share"] = r.communication_share;
     o["total_us"] = r.total_timer_us;
-    o["torque_hash"] = fmt::format("{:016x}", r.torque_hash);
+    if (!r.output_names.empty()) o[r.hash_name + "_hash"] = fmt::format("{:016x}", r.output_hash);
     list.push_back(o);
   }
   j["conclusion"] = conclusion(runs);

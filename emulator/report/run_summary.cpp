@@ -17,29 +17,38 @@ std::string diff_text(double emulated, std::optional<double> paper) {
 std::string format_text(const RunSummary& s) {
   std::string out;
   auto line = [&out](const std::string& l) { out += l + "\n"; };
-  line(fmt::format("t800emu {} - topology {} - program {} ({}, trig {}, parameters as {})", s.version,
-                   s.topology, s.program, s.precision, s.trig, s.parameters));
+  line(fmt::format("t800emu {} - topology {} - program {}{}", s.version, s.topology, s.program,
+                   s.description.empty() ? "" : " (" + s.description + ")"));
   for (const auto& p : s.processors) {
     line(fmt::format("  processor {}: {}, {}", p.name, p.type, p.memory));
   }
-  line(fmt::format("  {} periods of {:.0f} us, {:.3f} s emulated", s.periods, s.period_us, s.emulated_s));
+  if (s.periodic) line(fmt::format("  {} periods of {:.0f} us, {:.3f} s emulated", s.periods, s.period_us, s.emulated_s));
+  else line(fmt::format("  {:.6f} s emulated", s.emulated_s));
+  for (const auto& w : s.warnings) line("  warning: " + w);
   line("");
   if (!s.levels.empty()) {
-    line(fmt::format("level   {} (mean)   ticks     exact        paper    difference ({} - paper)", s.level_timer, s.level_timer));
+    const bool mixed = s.level_timer == "mixed";
+    const std::string timer = mixed ? "timer" : s.level_timer;
+    line(fmt::format("level   {} (mean)   ticks     exact      {:>7}    difference ({} - {})", timer, s.reference_name, timer,
+                     s.reference_name));
     for (const auto& l : s.levels) {
-      line(fmt::format("{:<7} {:>10.3f} us   {:>3}..{:<3}  {:>8.3f} us  {:>6}   {}", l.level, l.timer_us_mean,
-                       l.ticks_min, l.ticks_max, l.exact_us_mean,
-                       l.paper_us ? fmt::format("{:.0f} us", *l.paper_us) : "", diff_text(l.timer_us_mean, l.paper_us)));
+      std::string row = fmt::format("{:<7} {:>10.3f} us   {:>3}..{:<3}  {:>8.3f} us  {:>6}   {}", l.level, l.timer_us_mean,
+                                    l.ticks_min, l.ticks_max, l.exact_us_mean,
+                                    l.paper_us ? fmt::format("{:.0f} us", *l.paper_us) : "", diff_text(l.timer_us_mean, l.paper_us));
+      if (mixed) row += fmt::format("  (read with {})", l.timer);
+      line(row);
     }
     line(fmt::format("{:<7} {:>10.3f} us   {:>8}  {:>8.3f} us  {:>6}   {}", "total", s.total_timer_us, "",
                      s.total_exact_us, s.paper_total_us ? fmt::format("{:.0f} us", *s.paper_total_us) : "",
                      diff_text(s.total_timer_us, s.paper_total_us)));
     line("");
   }
-  line(fmt::format("deadline {:.0f} us: met {}/{}, missed {}; latency sample->torque worst {:.3f} us, mean {:.3f} us",
-                   s.period_us, s.periods - s.deadline_misses, s.periods, s.deadline_misses, s.latency_worst_us,
-                   s.latency_mean_us));
-  line(fmt::format("throughput: the network could sustain {:.0f} periods/s", s.throughput_per_s));
+  if (s.periodic) {
+    line(fmt::format("deadline {:.0f} us: met {}/{}, missed {}; latency sample->{} worst {:.3f} us, mean {:.3f} us",
+                     s.period_us, s.periods - s.deadline_misses, s.periods, s.deadline_misses, s.hash_name, s.latency_worst_us,
+                     s.latency_mean_us));
+    line(fmt::format("throughput: the network could sustain {:.0f} periods/s", s.throughput_per_s));
+  }
   for (const auto& p : s.processors) {
     line(fmt::format("processor {}: busy {:.2f}% (high priority {:.2f}%), idle {:.2f}%, preemptions {}, timeslices {}", p.name,
                      100 * p.busy_share, 100 * p.busy_high_share, 100 * (1 - p.busy_share), p.preemptions, p.timeslices));
@@ -51,9 +60,17 @@ std::string format_text(const RunSummary& s) {
     line(fmt::format("communication {:.1f}% / computation {:.1f}% of the busy time of links and processors",
                      100 * s.communication_share, 100 * (1 - s.communication_share)));
   }
-  line(fmt::format("torques (last period): tau1 = {:.6g} N m, tau2 = {:.6g} N m; torque hash {:016x}", s.last_torques[0],
-                   s.last_torques[1], s.torque_hash));
-  line(fmt::format("tracking: worst |q - q_d| = {:.6f} rad", s.worst_tracking_error_rad));
+  if (!s.output_names.empty()) {
+    std::string values;
+    for (std::size_t i = 0; i < s.output_names.size() && i < s.last_outputs.size(); ++i) {
+      values += fmt::format("{}{} = {:.6g}{}{}", i == 0 ? "" : ", ", s.output_names[i], s.last_outputs[i],
+                            s.output_unit.empty() ? "" : " ", s.output_unit);
+    }
+    line(fmt::format("{} (last period): {}; {} hash {:016x}", s.outputs_name, values, s.hash_name, s.output_hash));
+  }
+  for (const auto& m : s.metrics) {
+    line(fmt::format("{} = {:.{}f}{}{}", m.label, m.value, m.decimals, m.unit.empty() ? "" : " ", m.unit));
+  }
   return out;
 }
 
@@ -62,9 +79,8 @@ std::string format_json(const RunSummary& s) {
   j["version"] = s.version;
   j["topology"] = s.topology;
   j["program"] = s.program;
-  j["precision"] = s.precision;
-  j["trig"] = s.trig;
-  j["parameters"] = s.parameters;
+  for (const auto& [key, value] : s.settings) j[key] = value;
+  if (!s.warnings.empty()) j["warnings"] = s.warnings;
   j["period_us"] = s.period_us;
   j["periods"] = s.periods;
   j["level_timer"] = s.level_timer;
@@ -76,12 +92,13 @@ std::string format_json(const RunSummary& s) {
     o["ticks_min"] = l.ticks_min;
     o["ticks_max"] = l.ticks_max;
     o["exact_us"] = l.exact_us_mean;
-    o["paper_us"] = l.paper_us ? nlohmann::ordered_json(*l.paper_us) : nlohmann::ordered_json(nullptr);
+    o[s.reference_name + "_us"] = l.paper_us ? nlohmann::ordered_json(*l.paper_us) : nlohmann::ordered_json(nullptr);
+    if (s.level_timer == "mixed") o["timer"] = l.timer;
     levels.push_back(o);
   }
   j["total_us"] = s.total_timer_us;
   j["total_exact_us"] = s.total_exact_us;
-  j["paper_total_us"] = s.paper_total_us ? nlohmann::ordered_json(*s.paper_total_us) : nlohmann::ordered_json(nullptr);
+  j[s.reference_name + "_total_us"] = s.paper_total_us ? nlohmann::ordered_json(*s.paper_total_us) : nlohmann::ordered_json(nullptr);
   j["latency_us"] = s.latency_worst_us;
   j["latency_mean_us"] = s.latency_mean_us;
   j["throughput_per_s"] = s.throughput_per_s;
@@ -98,9 +115,11 @@ std::string format_json(const RunSummary& s) {
   }
   j["communication_share"] = s.communication_share;
   j["emulated_s"] = s.emulated_s;
-  j["torques"] = {s.last_torques[0], s.last_torques[1]};
-  j["torque_hash"] = fmt::format("{:016x}", s.torque_hash);
-  j["worst_tracking_error_rad"] = s.worst_tracking_error_rad;
+  if (!s.output_names.empty()) {
+    j[s.outputs_name] = s.last_outputs;
+    j[s.hash_name + "_hash"] = fmt::format("{:016x}", s.output_hash);
+  }
+  for (const auto& m : s.metrics) j[m.key] = m.value;
   return j.dump(2) + "\n";
 }
 

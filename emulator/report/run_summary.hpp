@@ -5,6 +5,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace t800emu::report {
@@ -14,7 +15,17 @@ struct LevelSummary {
   double timer_us_mean = 0;   // timer ticks between the reads around the level, mean, in us
   std::uint32_t ticks_min = 0, ticks_max = 0;
   double exact_us_mean = 0;   // the emulated time between the two reads, exactly
-  std::optional<double> paper_us;
+  std::optional<double> paper_us;  // the reference measurement (RunSummary::reference_name)
+  std::string timer;          // "timer 0" or "timer 1": the timer this level was read with
+};
+
+// A figure of merit besides the timings: "tracking: worst |q - q_d| = 0.036006 rad".
+struct MetricSummary {
+  std::string key;    // JSON
+  std::string label;  // text
+  double value = 0;
+  std::string unit;
+  int decimals = 6;
 };
 
 struct ProcessorSummary {
@@ -37,12 +48,14 @@ struct RunSummary {
   std::string version;
   std::string topology;      // file name as given
   std::string program;
-  std::string precision;     // REAL32 / REAL64
-  std::string trig;          // once / where-written
-  std::string parameters;    // VAL / variables
-  double period_us = 1000;
+  std::string description;   // the program's reading in words: "REAL32, trig once, parameters as VAL"
+  std::vector<std::pair<std::string, std::string>> settings;  // the same as keys: precision, trig, ...
+  std::vector<std::string> warnings;  // e.g. a period the timer cannot keep exactly
+  bool periodic = true;
+  double period_us = 1000;   // the period kept (whole ticks of the timer the program waits on)
   std::uint64_t periods = 0;
-  std::string level_timer = "timer 0";  // the timer the levels were read with (timer 1 at low priority)
+  std::string level_timer = "timer 0";  // the timer the levels were read with ("mixed" if not all one)
+  std::string reference_name = "paper";  // whose measurements the comparison column holds
   std::vector<LevelSummary> levels;
   double total_timer_us = 0, total_exact_us = 0;
   std::optional<double> paper_total_us;
@@ -55,9 +68,14 @@ struct RunSummary {
   // busy time over summed link and processor busy time (0 on one CPU).
   double communication_share = 0;
   double emulated_s = 0;
-  std::array<double, 2> last_torques{0, 0};
-  std::uint64_t torque_hash = 0;
-  double worst_tracking_error_rad = 0;
+  // The last period's outputs ("torques" tau1, tau2 in N m) and a hash of every period's.
+  std::string outputs_name = "torques";
+  std::string hash_name = "torque";  // "torque hash", JSON torque_hash
+  std::vector<std::string> output_names;
+  std::string output_unit;
+  std::vector<double> last_outputs;
+  std::uint64_t output_hash = 0;
+  std::vector<MetricSummary> metrics;
 };
 
 std::string format_text(const RunSummary& s);

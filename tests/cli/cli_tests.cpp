@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "occam_kernels/paper_reference.hpp"
+#include "occam_kernels/controllers/paper_reference.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "emulator/t800/costed.hpp"
-#include "occam_kernels/inmos_maths.hpp"
+#include "occam_kernels/maths/inmos_maths.hpp"
 #include "test_support.hpp"
 
 using namespace t800emu;

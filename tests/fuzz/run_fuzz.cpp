@@ -8,18 +8,23 @@
 #include <string_view>
 
 #include "emulator/net/topology.hpp"
-#include "tools/app/run.hpp"
+#include "emulator/session/scenario.hpp"
+#include "occam_kernels/programs/shipped.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
     const t800emu::net::Topology topology = t800emu::net::parse_topology(text, "fuzz.top");
-    t800emu::app::RunOptions options;
-    options.periods = 1;
-    options.max_time_s = 0.01;
-    (void)t800emu::app::run_topology(topology, options);
+    static const t800emu::session::Registry registry = [] {
+      t800emu::session::Registry r;
+      t800emu::kernels::register_shipped(r);
+      return r;
+    }();
+    const t800emu::session::Scenario scenario{topology,
+                                              {{"periods", "1", {"fuzz"}, {"fuzz"}}, {"max.time.s", "0.01", {"fuzz"}, {"fuzz"}}}};
+    (void)t800emu::session::run(registry, scenario);
   } catch (const t800emu::net::TopologyError&) {
-  } catch (const t800emu::app::EmulationError&) {
+  } catch (const t800emu::session::EmulationError&) {
   }
   return 0;
 }

@@ -1,5 +1,5 @@
 // The level timing regression test: the paper's case study (topologies/single.top) run through
-// app::run_topology, its timer 0 level times against the paper's measurements (§4.3, one T800-20
+// the session API, its timer 0 level times against the paper's measurements (§4.3, one T800-20
 // with on-chip memory: 98 / 20 / 10 / 4 us, total 132 us), and the run's determinism.
 #include <catch2/catch.hpp>
 
@@ -11,8 +11,9 @@
 
 #include "emulator/net/topology.hpp"
 #include "emulator/report/run_summary.hpp"
-#include "occam_kernels/paper_reference.hpp"
-#include "tools/app/run.hpp"
+#include "occam_kernels/controllers/paper_reference.hpp"
+#include "tests/support/shipped_session.hpp"
+#include "tools/app/default_topology.hpp"
 
 using namespace t800emu;
 
@@ -25,7 +26,7 @@ constexpr double kLevelFloorUs = 1.0;     // ... or one timer 0 tick (1 us), whi
 
 const std::string kSingleTop = std::string(T800EMU_TOPOLOGY_DIR) + "/single.top";
 
-report::RunSummary run_single() { return app::run_topology(net::load_topology(kSingleTop), app::RunOptions{}); }
+report::RunSummary run_single() { return test::run(net::load_topology(kSingleTop)); }
 
 double level_allowance_us(double paper_us) { return std::max(kLevelTolerance * paper_us, kLevelFloorUs); }
 
@@ -57,9 +58,7 @@ TEST_CASE("single.top: the run is the paper's set-up and meets its deadline", "[
   const report::RunSummary s = run_single();
   CHECK(s.periods == 1000);
   CHECK(s.period_us == 1000.0);
-  CHECK(s.precision == "REAL32");
-  CHECK(s.trig == "once");
-  CHECK(s.parameters == "VAL");
+  CHECK(s.description == "REAL32, trig once, parameters as VAL");
   CHECK(s.deadline_misses == 0);
   REQUIRE(s.processors.size() == 1);
   CHECK(s.processors[0].type == "T800-20");
@@ -71,7 +70,7 @@ TEST_CASE("single.top: two runs give byte-identical text and JSON reports", "[ke
   const report::RunSummary a = run_single(), b = run_single();
   CHECK(report::format_text(a) == report::format_text(b));
   CHECK(report::format_json(a) == report::format_json(b));
-  CHECK(a.torque_hash == b.torque_hash);
+  CHECK(a.output_hash == b.output_hash);
 }
 
 TEST_CASE("the embedded default topology is topologies/single.top", "[kernels][timing]") {

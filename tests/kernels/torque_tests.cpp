@@ -27,9 +27,9 @@
 #include "emulator/sim/kernel.hpp"
 #include "emulator/t800/clock.hpp"
 #include "emulator/t800/processor.hpp"
-#include "occam_kernels/controller_2dof.hpp"
-#include "occam_kernels/robot_parameters.hpp"
-#include "occam_kernels/robot_plant.hpp"
+#include "occam_kernels/controllers/controller_2dof.hpp"
+#include "occam_kernels/robot/robot_parameters.hpp"
+#include "occam_kernels/robot/robot_plant.hpp"
 
 using namespace t800emu;
 using kernels::Controller2Dof;

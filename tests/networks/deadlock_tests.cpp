@@ -10,7 +10,7 @@
 
 #include "emulator/net/topology.hpp"
 #include "emulator/occam/channel.hpp"
-#include "tools/app/run.hpp"
+#include "emulator/session/scenario.hpp"
 
 using namespace t800emu;
 
@@ -30,7 +30,7 @@ sim::Task input_only(occam::Process& p, Word& in) {
 sim::Task nothing(occam::Process&) { co_return; }
 
 // The channels live as long as the run (ProgramInstance).
-struct Channels final : kernels::ProgramInstance {
+struct Channels final : session::ProgramInstance {
   std::vector<std::unique_ptr<Word>> c;
   Word& add(const std::string& name) { return *c.emplace_back(std::make_unique<Word>(name)); }
 };
@@ -42,13 +42,13 @@ occam::Process& start(net::Network& n, const std::string& node, const std::strin
   return p;
 }
 
-std::string deadlock_report(const char* text, kernels::ProgramTable programs) {
-  app::RunOptions o;
-  o.periods = 1;
-  o.programs = std::move(programs);
+// A registry with only the test's own program, as a user's would be: no controller, no periods.
+std::string deadlock_report(const char* text, const std::string& name, session::ProgramSpec::Builder build) {
+  session::Registry registry;
+  registry.add(session::ProgramSpec{name, "a test's deadlock", false, false, {}, std::move(build)});
   try {
-    app::run_topology(net::parse_topology(text, "deadlock.top"), o);
-  } catch (const app::EmulationError& e) {
+    session::run(registry, session::Scenario{net::parse_topology(text, "deadlock.top"), {}});
+  } catch (const session::EmulationError& e) {
     return e.what();
   }
   return "no deadlock reported";
@@ -57,16 +57,16 @@ std::string deadlock_report(const char* text, kernels::ProgramTable programs) {
 }  // namespace
 
 TEST_CASE("two processes each waiting to input from the other", "[networks][deadlock]") {
-  kernels::ProgramTable programs{{"embrace", [](const net::Topology&, net::Network& n, const kernels::ControlLoopConfig&,
-                                                kernels::ControlRecord&) {
+  const auto build_embrace = [](const session::ProgramContext& ctx) {
+    net::Network& n = ctx.network;
     auto ch = std::make_unique<Channels>();
     Word& ab = ch->add("a.to.b");
     Word& ba = ch->add("b.to.a");
     start(n, "cpu", "a", [&](occam::Process& p) { return input_then_output(p, ba, ab); });
     start(n, "cpu", "b", [&](occam::Process& p) { return input_then_output(p, ab, ba); });
-    return std::unique_ptr<kernels::ProgramInstance>(std::move(ch));
-  }}};
-  const std::string r = deadlock_report("NODE cpu : T800\nPROGRAM embrace\nPLACE a ON cpu\n", programs);
+    return std::unique_ptr<session::ProgramInstance>(std::move(ch));
+  };
+  const std::string r = deadlock_report("NODE cpu : T800\nPROGRAM embrace\nPLACE a ON cpu\n", "embrace", build_embrace);
   CHECK_THAT(r, Catch::StartsWith("deadlock at ") && Catch::Contains(" us: every process is blocked"));
   CHECK_THAT(r, Catch::Contains("a on cpu (high priority): waiting for input from channel b.to.a"));
   CHECK_THAT(r, Catch::Contains("b on cpu (high priority): waiting for input from channel a.to.b"));
@@ -76,8 +76,8 @@ TEST_CASE("two processes each waiting to input from the other", "[networks][dead
 }
 
 TEST_CASE("a cycle of three processes on three transputers joined by links", "[networks][deadlock]") {
-  kernels::ProgramTable programs{{"ring", [](const net::Topology&, net::Network& n, const kernels::ControlLoopConfig&,
-                                             kernels::ControlRecord&) {
+  const auto build_ring = [](const session::ProgramContext& ctx) {
+    net::Network& n = ctx.network;
     auto ch = std::make_unique<Channels>();
     Word& c01 = ch->add("c0.to.1");
     Word& c12 = ch->add("c1.to.2");
@@ -88,12 +88,12 @@ TEST_CASE("a cycle of three processes on three transputers joined by links", "[n
     start(n, "p[0]", "stage[0]", [&](occam::Process& p) { return input_then_output(p, c20, c01); });
     start(n, "p[1]", "stage[1]", [&](occam::Process& p) { return input_then_output(p, c01, c12); });
     start(n, "p[2]", "stage[2]", [&](occam::Process& p) { return input_then_output(p, c12, c20); });
-    return std::unique_ptr<kernels::ProgramInstance>(std::move(ch));
-  }}};
+    return std::unique_ptr<session::ProgramInstance>(std::move(ch));
+  };
   const std::string r = deadlock_report(
       "[3] NODE p : T800\nPAR i = 0 FOR 3\n  CONNECT p[i][link][0] TO p[(i + 1) \\ 3][link][1] SPEED 20\nPROGRAM ring\n"
       "PAR i = 0 FOR 3\n  PLACE stage[i] ON p[i]\n",
-      programs);
+      "ring", build_ring);
   CHECK_THAT(r, Catch::StartsWith("deadlock at "));
   CHECK_THAT(r, Catch::Contains("stage[0] on p[0] (high priority): waiting for input from channel c2.to.0 over link p[2].link0 <-> p[0].link1 (a->b)"));
   CHECK_THAT(r, Catch::Contains("stage[1] on p[1] (high priority): waiting for input from channel c0.to.1 over link p[0].link0 <-> p[1].link1 (a->b)"));
@@ -101,19 +101,19 @@ TEST_CASE("a cycle of three processes on three transputers joined by links", "[n
 }
 
 TEST_CASE("a process waiting on a link channel nobody outputs to", "[networks][deadlock]") {
-  kernels::ProgramTable programs{{"silence", [](const net::Topology&, net::Network& n, const kernels::ControlLoopConfig&,
-                                                kernels::ControlRecord&) {
+  const auto build_silence = [](const session::ProgramContext& ctx) {
+    net::Network& n = ctx.network;
     auto ch = std::make_unique<Channels>();
     Word& c = ch->add("from.b");
     REQUIRE(n.join(c, "b", "a"));
     start(n, "a", "listener", [&](occam::Process& p) { return input_only(p, c); });
     start(n, "b", "quiet", [](occam::Process& p) { return nothing(p); });
-    return std::unique_ptr<kernels::ProgramInstance>(std::move(ch));
-  }}};
+    return std::unique_ptr<session::ProgramInstance>(std::move(ch));
+  };
   const std::string r = deadlock_report(
       "NODE a : T800\nNODE b : T800\nCONNECT a[link][0] TO b[link][0] SPEED 10\nPROGRAM silence\nPLACE listener ON a\n"
       "PLACE quiet ON b\n",
-      programs);
+      "silence", build_silence);
   CHECK_THAT(r, Catch::StartsWith("deadlock at "));
   CHECK_THAT(r, Catch::Contains("listener on a (high priority): waiting for input from channel from.b over link a.link0 <-> b.link0 (b->a)"));
   // The process that ended is not listed.

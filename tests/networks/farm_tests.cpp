@@ -1,11 +1,11 @@
-// The farm's protocol (occam_kernels/farm.hpp, docs/kernels.md) priced on the links, derived
+// The farm's protocol (occam_kernels/programs/farm.hpp, docs/kernels.md) priced on the links, derived
 // by hand from the paper's expressions, not from the program.
 #include <catch2/catch.hpp>
 
 #include <string>
 
 #include "emulator/net/topology.hpp"
-#include "tools/app/run.hpp"
+#include "tests/support/shipped_session.hpp"
 
 using namespace t800emu;
 
@@ -40,9 +40,7 @@ TEST_CASE("farm with one worker: the bytes each period's work and results put on
   // 21 units, 50 operands: work = 21 * 12 + 50 * 4 = 452 bytes a period. Results: one value
   // per unit except e6 (h12 and h21): 22 values, 21 * 12 + 22 * 4 = 340 bytes. At the end the
   // master stops the worker: one 12-byte header each way.
-  app::RunOptions o;
-  o.periods = 25;
-  const report::RunSummary s = app::run_topology(net::parse_topology(kOneWorker, "one_worker.top"), o);
+  const report::RunSummary s = test::run(net::parse_topology(kOneWorker, "one_worker.top"), {test::setting("periods", "25")});
   CHECK(link_named(s, "master.link2 -> worker.link1").bytes == 25 * 452 + 12);
   CHECK(link_named(s, "worker.link1 -> master.link2").bytes == 25 * 340 + 12);
   CHECK(s.communication_share > 0);
@@ -50,10 +48,8 @@ TEST_CASE("farm with one worker: the bytes each period's work and results put on
 
 TEST_CASE("farm with one worker, REAL64: operands and results are 8 bytes", "[networks][farm]") {
   // As above with 8-byte REALs: work 21 * 12 + 50 * 8 = 652, results 21 * 12 + 22 * 8 = 428.
-  app::RunOptions o;
-  o.periods = 10;
-  o.precision = "REAL64";
-  const report::RunSummary s = app::run_topology(net::parse_topology(kOneWorker, "one_worker.top"), o);
+  const report::RunSummary s = test::run(net::parse_topology(kOneWorker, "one_worker.top"),
+                                         {test::setting("periods", "10"), test::setting("precision", "REAL64")});
   CHECK(link_named(s, "master.link2 -> worker.link1").bytes == 10 * 652 + 12);
   CHECK(link_named(s, "worker.link1 -> master.link2").bytes == 10 * 428 + 12);
 }
@@ -63,10 +59,8 @@ TEST_CASE("farm with one worker, trigonometric values where written: fewer, larg
   // level 2 is e3 5, e4 5, e8 (dq2, q2) 2, e9 3, e10 2, e11 (g2, q1) 2; levels 3 and 4 as before.
   // 17 units, 8 + 19 + 13 + 6 = 46 operands: work 17 * 12 + 46 * 4 = 388; results 18 values,
   // 17 * 12 + 18 * 4 = 276.
-  app::RunOptions o;
-  o.periods = 10;
-  o.trig = "where-written";
-  const report::RunSummary s = app::run_topology(net::parse_topology(kOneWorker, "one_worker.top"), o);
+  const report::RunSummary s = test::run(net::parse_topology(kOneWorker, "one_worker.top"),
+                                         {test::setting("periods", "10"), test::setting("trig", "where-written")});
   CHECK(link_named(s, "master.link2 -> worker.link1").bytes == 10 * 388 + 12);
   CHECK(link_named(s, "worker.link1 -> master.link2").bytes == 10 * 276 + 12);
 }
@@ -76,9 +70,7 @@ TEST_CASE("farm7: a message for worker[k] crosses k + 1 links, the last worker's
   // Every byte the master sends crosses master -> worker[0]; of those, the ones for worker[1]
   // and beyond also cross worker[0] -> worker[1], and so on: each hop further out carries no
   // more than the one before it (store and forward along the chain, Figure 5).
-  app::RunOptions o;
-  o.periods = 20;
-  const report::RunSummary s = app::run_topology(net::load_topology(std::string(T800EMU_TOPOLOGY_DIR) + "/farm7.top"), o);
+  const report::RunSummary s = test::run(net::load_topology(std::string(T800EMU_TOPOLOGY_DIR) + "/farm7.top"), {test::setting("periods", "20")});
   std::uint64_t previous = link_named(s, "master.link2 -> worker[0].link1").bytes;
   CHECK(previous == 20 * 452 + 7 * 12);
   for (int k = 0; k + 1 < 7; ++k) {
@@ -91,11 +83,9 @@ TEST_CASE("farm7: a message for worker[k] crosses k + 1 links, the last worker's
 }
 
 TEST_CASE("a farm topology that does not fit the program names the place", "[networks][farm][errors]") {
-  app::RunOptions o;
-  o.periods = 1;
   auto refuse = [&](const char* text) -> std::string {
     try {
-      app::run_topology(net::parse_topology(text, "bad.top"), o);
+      test::run(net::parse_topology(text, "bad.top"), {test::setting("periods", "1")});
     } catch (const net::TopologyError& e) {
       return e.what();
     }

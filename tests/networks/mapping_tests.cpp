@@ -7,17 +7,14 @@
 #include <string>
 
 #include "emulator/net/topology.hpp"
-#include "tools/app/run.hpp"
+#include "tests/support/shipped_session.hpp"
 
 using namespace t800emu;
 
 namespace {
 report::RunSummary run(const std::string& file, const std::string& precision, const std::string& trig) {
-  app::RunOptions o;
-  o.periods = 200;
-  o.precision = precision;
-  o.trig = trig;
-  return app::run_topology(net::load_topology(std::string(T800EMU_TOPOLOGY_DIR) + "/" + file), o);
+  return test::run(net::load_topology(std::string(T800EMU_TOPOLOGY_DIR) + "/" + file),
+                   {test::setting("periods", "200"), test::setting("precision", precision), test::setting("trig", trig)});
 }
 }  // namespace
 
@@ -30,13 +27,13 @@ TEST_CASE("pipeline and farms compute the single CPU's torques, bit for bit", "[
     CAPTURE(file, precision, trig);
     const report::RunSummary other = run(file, precision, trig);
     CHECK(other.periods == 200);
-    CHECK(other.torque_hash == single.torque_hash);
-    CHECK(other.last_torques == single.last_torques);
+    CHECK(other.output_hash == single.output_hash);
+    CHECK(other.last_outputs == single.last_outputs);
   }
 }
 
 TEST_CASE("the two precisions give different torque bits (the identity above is not vacuous)", "[networks][torques]") {
-  CHECK(run("farm3.top", "REAL32", "once").torque_hash != run("farm3.top", "REAL64", "once").torque_hash);
+  CHECK(run("farm3.top", "REAL32", "once").output_hash != run("farm3.top", "REAL64", "once").output_hash);
 }
 
 // The links' fast path (runs of bytes in closed form) against their packet-by-packet reference
@@ -47,14 +44,9 @@ TEST_CASE("every network gives the same report with its links in the packet-by-p
   for (const char* file : {"pipeline4.top", "farm3.top", "farm7.top", "tree7.top", "farm64.top"}) {
     CAPTURE(file);
     const net::Topology t = net::load_topology(std::string(T800EMU_TOPOLOGY_DIR) + "/" + file);
-    app::RunOptions fast, detailed;
-    fast.periods = detailed.periods = 50;
-    detailed.detailed_links = true;
-    app::HostCounters fast_counts, detailed_counts;
-    fast.counters = &fast_counts;
-    detailed.counters = &detailed_counts;
-    const std::string a = report::format_text(app::run_topology(t, fast));
-    const std::string b = report::format_text(app::run_topology(t, detailed));
+    session::HostCounters fast_counts, detailed_counts;
+    const std::string a = report::format_text(test::run(t, {test::setting("periods", "50")}, &fast_counts));
+    const std::string b = report::format_text(test::run(t, {test::setting("periods", "50")}, &detailed_counts, true));
     CHECK(a == b);
     CHECK(fast_counts.link_messages == detailed_counts.link_messages);
     CHECK(fast_counts.link_kernel_events < detailed_counts.link_kernel_events);

@@ -1,4 +1,4 @@
-#include "occam_kernels/controller_2dof.hpp"
+#include "occam_kernels/controllers/controller_2dof.hpp"
 
 namespace t800emu::kernels {
 

@@ -1,10 +1,8 @@
 #pragma once
 // The 2-DOF manipulator of the paper's §2.4/§4.1: robot, load and gain parameters.
 // The paper gives no numbers; the defaults are a plausible planar arm of about a metre and are
-// documented in docs/kernels.md. They are inputs: a topology's PARAM lines override them.
-#include <string>
-#include <string_view>
-#include <vector>
+// documented in docs/kernels.md. They are inputs: a topology's PARAM lines override them (declared in
+// controllers/paper_2dof.cpp).
 
 namespace t800emu::kernels {
 
@@ -35,13 +33,5 @@ struct RobotParameters {
     return jL2 + I + M * a * a + mL2 * b * b;
   }
 };
-
-// Sets a parameter by name ("m1", "kp2", ...); false if there is no such parameter.
-bool is_robot_parameter(std::string_view name);
-// The least value a parameter may take (masses, lengths, inertias and gains are >= 0).
-double robot_parameter_minimum(std::string_view name);
-bool set_robot_parameter(RobotParameters& r, std::string_view name, double value);
-// Names in a stable order, for --help and error messages.
-std::vector<std::string> robot_parameter_names();
 
 }  // namespace t800emu::kernels

@@ -18,12 +18,13 @@
 
 #include "emulator/occam/channel.hpp"
 #include "emulator/sim/task.hpp"
-#include "occam_kernels/control_loop.hpp"
+#include "occam_kernels/programs/periodic.hpp"
 
 namespace t800emu::kernels {
 
-// Wire bytes of one communication: 3 INT32s, or up to kMaxOperands REAL64s.
-using FarmPacket = std::array<std::byte, 40>;
+// Wire bytes of one communication: 3 INT32s, or up to kFarmMaxValues REAL64s.
+inline constexpr std::size_t kFarmMaxValues = 16;
+using FarmPacket = std::array<std::byte, kFarmMaxValues * 8>;
 using FarmChannel = occam::Channel<FarmPacket>;
 inline constexpr std::uint32_t kFarmHeaderBytes = 12;
 inline constexpr std::int32_t kStop = -1;
@@ -49,14 +50,6 @@ struct FarmNode {
   FarmChannel* to_worker = nullptr;
   FarmChannel* from_worker = nullptr;
 };
-
-template <class F>
-sim::Task farm_master(occam::Process& p, ControlLoopConfig cfg, FarmRoutes routes, std::vector<FarmChannel*> down,
-                      std::vector<FarmChannel*> up, occam::Channel<Sample<F>>& sensors,
-                      occam::Channel<Torques<F>>& actuators, ControlRecord& record);
-
-template <class F>
-sim::Task farm_worker(occam::Process& p, ControlLoopConfig cfg, FarmChannel& work, FarmChannel& results);
 
 sim::Task farm_distributor(occam::Process& p, t800::MemoryConfig memory, FarmNode node);
 sim::Task farm_collector(occam::Process& p, t800::MemoryConfig memory, FarmNode node);

@@ -22,6 +22,9 @@ enum class Variable : std::uint8_t {
 };
 inline constexpr std::size_t kVariables = static_cast<std::size_t>(Variable::tau2) + 1;
 const char* to_string(Variable v);
+// A unique name (to_string's c12 is both COS (q1+q2) and the Coriolis term; this calls the
+// latter c12v).
+const char* variable_name(Variable v);
 
 enum class Operation : std::uint8_t {
   e1, e2, cos_q2, sin_q2, cos_q1, cos_q12, e5, e6, e12,  // level 1
@@ -31,6 +34,8 @@ enum class Operation : std::uint8_t {
 };
 inline constexpr std::size_t kOperations = static_cast<std::size_t>(Operation::e21) + 1;
 const char* to_string(Operation op);
+// COS q2, SIN q2, COS q1, COS (q1+q2): library calls computed once, not expressions of §4.1.
+bool is_library_call(Operation op);
 
 inline constexpr std::size_t kMaxOperands = 5;  // (e3), (e4)
 inline constexpr std::size_t kMaxResults = 2;   // (e6) gives h12 and h21

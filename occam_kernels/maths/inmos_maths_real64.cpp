@@ -12,8 +12,8 @@
 #include <cstdint>
 #include <initializer_list>
 
-#include "occam_kernels/inmos_maths.hpp"
-#include "occam_kernels/inmos_maths_frame.hpp"
+#include "occam_kernels/maths/inmos_maths.hpp"
+#include "occam_kernels/maths/inmos_maths_frame.hpp"
 
 namespace t800emu::kernels {
 

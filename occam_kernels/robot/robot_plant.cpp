@@ -1,4 +1,4 @@
-#include "occam_kernels/robot_plant.hpp"
+#include "occam_kernels/robot/robot_plant.hpp"
 
 #include <cmath>
 #include <numbers>

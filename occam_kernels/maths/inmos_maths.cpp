@@ -1,10 +1,10 @@
-#include "occam_kernels/inmos_maths.hpp"
+#include "occam_kernels/maths/inmos_maths.hpp"
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 
-#include "occam_kernels/inmos_maths_frame.hpp"
+#include "occam_kernels/maths/inmos_maths_frame.hpp"
 
 namespace t800emu::kernels {
 

@@ -8,9 +8,9 @@
 #include <string>
 
 #include "emulator/t800/costed.hpp"
-#include "occam_kernels/inmos_maths.hpp"
-#include "occam_kernels/operations.hpp"
-#include "occam_kernels/robot_parameters.hpp"
+#include "occam_kernels/maths/inmos_maths.hpp"
+#include "occam_kernels/controllers/operations.hpp"
+#include "occam_kernels/robot/robot_parameters.hpp"
 
 namespace t800emu::kernels {
 

@@ -4,7 +4,7 @@
 // transputer, and costs no emulated time.
 #include <array>
 
-#include "occam_kernels/robot_parameters.hpp"
+#include "occam_kernels/robot/robot_parameters.hpp"
 
 namespace t800emu::kernels {
 

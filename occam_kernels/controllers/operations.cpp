@@ -1,8 +1,8 @@
-#include "occam_kernels/operations.hpp"
+#include "occam_kernels/controllers/operations.hpp"
 
 #include <stdexcept>
 
-#include "occam_kernels/controller_2dof.hpp"
+#include "occam_kernels/controllers/controller_2dof.hpp"
 
 namespace t800emu::kernels {
 
@@ -101,6 +101,12 @@ const char* to_string(Variable v) {
       "dq1", "dq2", "c1", "c2", "s2", "c12", "h11", "h12", "h21", "g2",
       "a1", "a2", "c11", "c12", "c21", "g1", "A1", "A2", "B1", "B2", "tau1", "tau2"};
   return kNames[static_cast<std::size_t>(v)];
+}
+
+const char* variable_name(Variable v) { return v == Variable::c12v ? "c12v" : to_string(v); }
+
+bool is_library_call(Operation op) {
+  return op == Operation::cos_q2 || op == Operation::sin_q2 || op == Operation::cos_q1 || op == Operation::cos_q12;
 }
 
 const char* to_string(Operation op) {

@@ -1,0 +1,124 @@
+#include "emulator/program/parameter.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace t800emu::program {
+
+namespace {
+
+using net::TopologyError;
+
+// A count is read as signed, so that a negative one is reported as out of range, not as not a
+// number; a number must be finite.
+void parse_into(const ParameterSpec& spec, const ParameterSetting& s, double& number, std::string& text) {
+  const char* end = s.value.data() + s.value.size();
+  switch (spec.kind) {
+    case ParameterSpec::Kind::number: {
+      double v = 0;
+      auto [ptr, ec] = std::from_chars(s.value.data(), end, v);
+      if (ec != std::errc{} || ptr != end || !std::isfinite(v)) {
+        throw TopologyError(s.where, fmt::format("PARAM {}: '{}' is not a number", s.name, s.value));
+      }
+      if (v < spec.minimum || v > spec.maximum) {
+        throw TopologyError(s.where, fmt::format("PARAM {} = {} is out of range (expected {})", s.name, s.value, spec.range_text()));
+      }
+      number = v;
+      break;
+    }
+    case ParameterSpec::Kind::count: {
+      std::int64_t v = 0;
+      auto [ptr, ec] = std::from_chars(s.value.data(), end, v);
+      if (ec != std::errc{} || ptr != end) {
+        throw TopologyError(s.where, fmt::format("PARAM {}: '{}' is not a whole number", s.name, s.value));
+      }
+      if (static_cast<double>(v) < spec.minimum || static_cast<double>(v) > spec.maximum) {
+        throw TopologyError(s.where, fmt::format("PARAM {} = {} is out of range (expected {})", s.name, s.value, spec.range_text()));
+      }
+      number = static_cast<double>(v);
+      break;
+    }
+    case ParameterSpec::Kind::choice: {
+      for (const auto& c : spec.choices) {
+        if (c == s.value) {
+          text = c;
+          return;
+        }
+      }
+      std::string expected;
+      for (const auto& c : spec.choices) expected += (expected.empty() ? "" : " or ") + c;
+      throw TopologyError(s.where, fmt::format("{} '{}' is not known (expected {})", s.name, s.value, expected));
+    }
+  }
+}
+
+std::string number_text(double v) { return fmt::format("{}", v); }
+
+}  // namespace
+
+ParameterSpec ParameterSpec::number(std::string name, std::string unit, double lo, double hi, std::string def, std::string doc) {
+  return {std::move(name), Kind::number, std::move(unit), lo, hi, std::move(def), {}, std::move(doc)};
+}
+ParameterSpec ParameterSpec::count(std::string name, std::string unit, std::uint64_t lo, std::uint64_t hi, std::string def,
+                                   std::string doc) {
+  return {std::move(name), Kind::count, std::move(unit), static_cast<double>(lo), static_cast<double>(hi), std::move(def), {},
+          std::move(doc)};
+}
+ParameterSpec ParameterSpec::choice(std::string name, std::vector<std::string> choices, std::string def, std::string doc) {
+  return {std::move(name), Kind::choice, "", 0, 0, std::move(def), std::move(choices), std::move(doc)};
+}
+
+std::string ParameterSpec::range_text() const {
+  if (kind == Kind::choice) {
+    std::string out;
+    for (const auto& c : choices) out += (out.empty() ? "" : " | ") + c;
+    return out;
+  }
+  return number_text(minimum) + " .. " + number_text(maximum);
+}
+
+ParameterValues ParameterValues::resolve(const std::vector<ParameterSpec>& specs, const std::vector<ParameterSetting>& settings) {
+  ParameterValues out;
+  for (const auto& spec : specs) {
+    Value v;
+    v.kind = spec.kind;
+    ParameterSetting def{spec.name, spec.default_value, {"default"}, {"default"}};
+    parse_into(spec, def, v.number, v.text);  // a bad default is a bug in the declaration
+    out.values_[spec.name] = v;
+  }
+  for (const auto& s : settings) {
+    const auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParameterSpec& p) { return p.name == s.name; });
+    if (spec == specs.end()) throw TopologyError(s.name_where, fmt::format("unknown PARAM '{}'", s.name));
+    Value& v = out.values_[s.name];
+    parse_into(*spec, s, v.number, v.text);
+    v.set = true;
+    v.where = s.where;
+  }
+  return out;
+}
+
+const ParameterValues::Value& ParameterValues::at(std::string_view name) const {
+  const auto it = values_.find(name);
+  if (it == values_.end()) throw std::logic_error(fmt::format("parameter '{}' is not declared", name));
+  return it->second;
+}
+
+double ParameterValues::number(std::string_view name) const { return at(name).number; }
+std::uint64_t ParameterValues::count(std::string_view name) const { return static_cast<std::uint64_t>(at(name).number); }
+const std::string& ParameterValues::choice(std::string_view name) const { return at(name).text; }
+const net::SourceLocation* ParameterValues::set_at(std::string_view name) const {
+  const Value& v = at(name);
+  return v.set ? &v.where : nullptr;
+}
+
+std::vector<ParameterSetting> settings_from(const net::Topology& t) {
+  std::vector<ParameterSetting> out;
+  for (const auto& p : t.params) out.push_back({p.name, p.value, p.where, p.name_where});
+  return out;
+}
+
+}  // namespace t800emu::program

@@ -1,0 +1,287 @@
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "emulator/net/network.hpp"
+#include "emulator/session/scenario.hpp"
+
+namespace t800emu::session {
+
+namespace {
+
+using net::TopologyError;
+using program::ParameterSpec;
+
+constexpr double kMinBoundS = 1e-6, kMaxBoundS = 1e5;
+
+// The program a topology names, or an error at its PROGRAM line.
+const ProgramSpec& program_of(const Registry& registry, const net::Topology& t) {
+  if (const ProgramSpec* p = registry.program(t.program)) return *p;
+  std::string known;
+  for (const auto& p : registry.programs()) known += (known.empty() ? "" : ", ") + p.name;
+  throw TopologyError(t.program_where, fmt::format("unknown program '{}' (expected one of: {})", t.program, known));
+}
+
+// Everything a scenario sets, in order: the topology's PARAMs, then the scenario's own.
+std::vector<program::ParameterSetting> all_settings(const Scenario& s) {
+  auto out = program::settings_from(s.topology);
+  out.insert(out.end(), s.settings.begin(), s.settings.end());
+  return out;
+}
+
+struct Resolved {
+  const ProgramSpec* program = nullptr;
+  const program::Controller* controller = nullptr;
+  program::ParameterValues values;
+  std::uint64_t periods = 0;
+  double period_s = 0;
+  double bound_s = 0;  // the emulated time at which a run that has not ended is stopped
+};
+
+Resolved resolve(const Registry& registry, const Scenario& scenario) {
+  Resolved r;
+  r.program = &program_of(registry, scenario.topology);
+  const auto settings = all_settings(scenario);
+  std::vector<ParameterSpec> specs = session_parameters(r.program->periodic);
+  specs.insert(specs.end(), r.program->parameters.begin(), r.program->parameters.end());
+  if (r.program->uses_controller) {
+    // PARAM controller picks whose parameters the others are checked against: resolve it first.
+    std::vector<std::string> names;
+    for (const auto& c : registry.controllers()) names.push_back(c->name());
+    if (names.empty()) throw TopologyError(scenario.topology.program_where, fmt::format("program {} needs a controller, and none is registered", r.program->name));
+    const ParameterSpec choice = ParameterSpec::choice("controller", names, names.front(), "the control kernel the program runs");
+    std::vector<program::ParameterSetting> only;
+    for (const auto& s : settings) {
+      if (s.name == "controller") only.push_back(s);
+    }
+    const auto chosen = program::ParameterValues::resolve({choice}, only);
+    r.controller = registry.controller(chosen.choice("controller"));
+    specs.push_back(choice);
+    const auto own = r.controller->parameters();
+    specs.insert(specs.end(), own.begin(), own.end());
+  }
+  r.values = program::ParameterValues::resolve(specs, settings);
+  if (r.controller != nullptr) r.controller->check(r.values, scenario.topology);
+  if (r.program->periodic) {
+    r.periods = r.values.count("periods");
+    r.period_s = static_cast<double>(r.values.count("period.us")) * 1e-6;
+    // Emulated time is int64 picoseconds (sim/time.hpp): periods x period must fit.
+    const double limit_s = static_cast<double>(sim::Duration::max().ps()) / 1e12;
+    if (static_cast<double>(r.periods) * r.period_s > limit_s) {
+      const net::SourceLocation* at = r.values.set_at("periods");
+      const bool command_line = at == nullptr || at->file == "command line";
+      throw TopologyError(at ? *at : net::SourceLocation{"command line"},
+                          fmt::format("{} = {} of {:.0f} us is more emulated time than the limit of {:.0f} s",
+                                      command_line ? "--periods" : "PARAM periods", r.periods, r.period_s * 1e6, std::floor(limit_s)));
+    }
+  }
+  // Twice the periods asked for, or the user's bound; a program without periods runs until it
+  // ends or the bound stops it.
+  if (r.values.set_at("max.time.s") != nullptr) r.bound_s = r.values.number("max.time.s");
+  else if (r.program->periodic) r.bound_s = 2.0 * static_cast<double>(r.periods) * r.period_s + 1.0;
+  else r.bound_s = r.values.number("max.time.s");
+  return r;
+}
+
+std::string memory_text(const t800::MemoryConfig& m) {
+  if (!m.external) return "on-chip RAM";
+  return fmt::format("external memory, {} wait state{}", m.wait_states, m.wait_states == 1 ? "" : "s");
+}
+
+std::string timer_name(std::uint32_t tick_ns) { return tick_ns == t800::facts::timer1_tick_ns ? "timer 1" : "timer 0"; }
+
+report::RunSummary summarise(const net::Topology& topology, const Resolved& s, net::Network& network,
+                             const program::ProgramRecord& record) {
+  report::RunSummary r;
+  r.version = T800EMU_VERSION;
+  r.topology = topology.file;
+  r.program = topology.program;
+  if (s.controller != nullptr) {
+    r.description = s.controller->description(s.values);
+    r.settings = s.controller->settings(s.values);
+  }
+  r.warnings = record.warnings;
+  r.periodic = s.program->periodic;
+  r.period_us = record.period.ps() > 0 ? record.period.as_us() : s.period_s * 1e6;
+  r.periods = record.periods;
+  const double n = record.periods > 0 ? static_cast<double>(record.periods) : 1.0;
+  std::string timer;
+  for (const auto& l : record.levels) {
+    const std::string t = timer_name(l.timer_tick_ns);
+    timer = timer.empty() || timer == t ? t : "mixed";
+  }
+  r.level_timer = timer.empty() ? "timer 0" : timer;
+  for (std::size_t i = 0; i < record.levels.size(); ++i) {
+    const auto& l = record.levels[i];
+    report::LevelSummary ls;
+    ls.level = static_cast<int>(i + 1);
+    ls.timer = timer_name(l.timer_tick_ns);
+    ls.timer_us_mean = static_cast<double>(l.ticks_sum) * (l.timer_tick_ns / 1000.0) / n;
+    ls.ticks_min = l.samples > 0 ? l.ticks_min : 0;
+    ls.ticks_max = l.ticks_max;
+    ls.exact_us_mean = l.exact_sum.as_us() / n;
+    ls.paper_us = l.reference_us;
+    r.total_timer_us += ls.timer_us_mean;
+    r.total_exact_us += ls.exact_us_mean;
+    r.levels.push_back(ls);
+  }
+  r.paper_total_us = record.reference_total_us;
+  r.latency_worst_us = record.latency_worst.as_us();
+  r.latency_mean_us = record.latency_sum.as_us() / n;
+  r.throughput_per_s = record.cycle_worst.ps() > 0 ? 1.0 / record.cycle_worst.as_s() : 0;
+  r.deadline_misses = record.deadline_misses;
+  const sim::Duration elapsed = network.kernel().now().since_start();
+  r.emulated_s = elapsed.as_s();
+  const double e = static_cast<double>(elapsed.ps() > 0 ? elapsed.ps() : 1);
+  for (const auto& cpu : network.processors()) {
+    report::ProcessorSummary p;
+    p.name = cpu->name();
+    p.type = topology.nodes[r.processors.size()].type + "-" + cpu->clock().grade();
+    p.memory = memory_text(cpu->memory());
+    p.busy_share = static_cast<double>(cpu->busy().ps()) / e;
+    p.busy_high_share = static_cast<double>(cpu->busy(occam::Priority::high).ps()) / e;
+    p.preemptions = cpu->preemptions();
+    p.timeslices = cpu->timeslices();
+    r.processors.push_back(p);
+  }
+  double cpu_busy = 0, link_busy = 0;
+  for (const auto& cpu : network.processors()) cpu_busy += static_cast<double>(cpu->busy().ps());
+  for (const auto& conn : network.connections()) {
+    for (const auto side : {link::Side::a, link::Side::b}) {
+      report::LinkSummary l;
+      l.name = side == link::Side::a ? fmt::format("{}.link{} -> {}.link{}", conn.a, conn.link_a, conn.b, conn.link_b)
+                                     : fmt::format("{}.link{} -> {}.link{}", conn.b, conn.link_b, conn.a, conn.link_a);
+      l.mbit_per_s = conn.link->mbit_per_s();
+      l.bytes = conn.link->bytes(side);
+      l.busy_share = static_cast<double>(conn.link->busy(side).ps()) / e;
+      link_busy += static_cast<double>(conn.link->busy(side).ps());
+      r.links.push_back(l);
+    }
+  }
+  r.communication_share = link_busy + cpu_busy > 0 ? link_busy / (link_busy + cpu_busy) : 0;
+  r.outputs_name = record.outputs_name;
+  r.hash_name = record.outputs_name == "torques" ? "torque" : record.outputs_name;
+  r.output_names = record.output_names;
+  r.output_unit = record.output_unit;
+  r.last_outputs = record.last_outputs;
+  r.output_hash = record.output_hash;
+  for (const auto& m : record.metrics) r.metrics.push_back({m.key, m.label, m.value, m.unit, m.decimals});
+  return r;
+}
+
+}  // namespace
+
+std::vector<ParameterSpec> session_parameters(bool periodic) {
+  std::vector<ParameterSpec> out;
+  if (periodic) {
+    out.push_back(ParameterSpec::count("periods", "", 1, kMaxPeriods, "1000", "control periods to emulate"));
+    out.push_back(ParameterSpec::count("period.us", "us", 100, 1'000'000, "1000",
+                                       "the sampling period Delta T; the program keeps it in whole ticks of the timer it waits on"));
+  }
+  out.push_back(ParameterSpec::number("max.time.s", "s", kMinBoundS, kMaxBoundS, periodic ? "1" : "1000",
+                                      periodic ? "stop a run that has not ended by this emulated time (default: twice the periods, + 1 s)"
+                                               : "stop a run that has not ended by this emulated time"));
+  return out;
+}
+
+struct Session::State {
+  Resolved s;
+  const Scenario& scenario;
+  // Declared before the network so that they outlive it: ~Network destroys the unfinished
+  // coroutine frames first, and those may refer to the program's channels and the record.
+  program::ProgramRecord record;
+  std::unique_ptr<ProgramInstance> instance;
+  net::Network network;
+  sim::Time bound;
+  State(const Registry& registry, const Scenario& sc) : s(resolve(registry, sc)), scenario(sc), network(sc.topology) {
+    const ProgramContext context{sc.topology, network, s.values, record, s.controller, s.periods, s.period_s};
+    instance = s.program->build(context);
+    if (sc.detailed_links) {
+      for (const auto& conn : network.connections()) conn.link->set_detailed(true);
+    }
+    // Clamped to the largest time (the default bound of a run near the time limit is beyond it).
+    const double bound_ps = std::min(s.bound_s * 1e12, static_cast<double>(sim::Duration::max().ps()) * 0.999);
+    bound = sim::Time::at(sim::Duration::ps(static_cast<std::int64_t>(bound_ps)));
+  }
+};
+
+Session::Session(const Registry& registry, const Scenario& scenario) : state_(std::make_unique<State>(registry, scenario)) {}
+Session::~Session() = default;
+const program::ProgramRecord& Session::record() const { return state_->record; }
+net::Network& Session::network() { return state_->network; }
+double Session::period_s() const { return state_->s.period_s; }
+
+sim::Kernel::Outcome Session::advance(sim::Time limit) {
+  net::Network& network = state_->network;
+  try {
+    return network.kernel().run(std::min(limit, state_->bound));
+  } catch (const sim::ProcessError& e) {
+    throw EmulationError(fmt::format("emulation error at {}: {}", network.kernel().now(), e.what()));
+  }
+}
+
+report::RunSummary Session::finish() {
+  net::Network& network = state_->network;
+  const sim::Kernel::Outcome outcome = advance(state_->bound);
+  if (outcome == sim::Kernel::Outcome::idle) {
+    throw EmulationError(fmt::format("deadlock at {}: every process is blocked and nothing is pending\n{}",
+                                     network.kernel().now(), network.blocked_processes()));
+  }
+  if (outcome == sim::Kernel::Outcome::time_limit) {
+    throw EmulationError(fmt::format("stopped at the time bound of {:.6f} s emulated (--max-time) before the run ended\n{}",
+                                     state_->s.bound_s, network.blocked_processes()));
+  }
+  if (state_->scenario.counters != nullptr) {
+    HostCounters& c = *state_->scenario.counters;
+    c = {};
+    c.kernel_events = network.kernel().events_processed();
+    for (const auto& conn : network.connections()) {
+      c.link_kernel_events += conn.link->kernel_events();
+      c.link_messages += conn.link->messages(link::Side::a) + conn.link->messages(link::Side::b);
+    }
+  }
+  return summarise(state_->scenario.topology, state_->s, network, state_->record);
+}
+
+report::RunSummary run(const Registry& registry, const Scenario& scenario) { return Session(registry, scenario).finish(); }
+
+GraphResult graph(const Registry& registry, const Scenario& scenario) {
+  const Resolved s = resolve(registry, scenario);
+  if (s.controller == nullptr) {
+    throw TopologyError(scenario.topology.program_where,
+                        fmt::format("program {} runs no registered controller: it has no precedence graph", s.program->name));
+  }
+  GraphResult out;
+  out.shape = s.controller->shape(s.values);
+  // Each operation costed once, in program order, on a process of the first processor, with
+  // the first period's sample (the robot where it starts) and its history.
+  net::Network network(scenario.topology);
+  t800::Processor& cpu = *network.processors().front();
+  out.grade = cpu.clock().grade();
+  occam::Process& p = cpu.create("graph", occam::Priority::high);
+  std::vector<std::uint64_t> cycles;
+  const auto measure = [&](auto instance) {
+    auto plant = s.controller->plant(s.values, s.period_s);
+    std::vector<double> sample(out.shape.sample.size());
+    plant->sample(0, 0.0, sample);
+    for (std::size_t i = 0; i < sample.size(); ++i) {
+      instance->preset(out.shape.sample[i], static_cast<decltype(instance->value(0))>(sample[i]));
+    }
+    for (const auto& [from, to] : out.shape.history) instance->preset(to, instance->value(from));
+    p.take_pending();
+    for (std::size_t op = 0; op < out.shape.operations.size(); ++op) {
+      instance->evaluate(op);
+      cycles.push_back(p.take_pending());
+    }
+  };
+  if (s.controller->precision(s.values) == program::Precision::real64) {
+    measure(s.controller->create<double>(p, cpu.memory(), s.values));
+  } else {
+    measure(s.controller->create<float>(p, cpu.memory(), s.values));
+  }
+  out.graph = program::precedence_graph(out.shape, cycles);
+  return out;
+}
+
+}  // namespace t800emu::session

@@ -1,0 +1,113 @@
+#include "occam_kernels/programs/periodic.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "emulator/program/precedence_graph.hpp"
+#include "emulator/t800/cost_table.hpp"
+
+namespace t800emu::kernels {
+
+using t800::Instr;
+
+std::uint32_t message_bytes(std::size_t n, std::size_t value_bytes, const net::SourceLocation& where) {
+  if (n > kMaxMessageValues) {
+    throw net::TopologyError(where, fmt::format("a message of {} values is more than the {} one channel carries", n, kMaxMessageValues));
+  }
+  return static_cast<std::uint32_t>(n * value_bytes);
+}
+
+PeriodTimer PeriodTimer::for_process(const occam::Process& p, double period_s, program::ProgramRecord& record) {
+  const bool high = p.priority() == occam::Priority::high;
+  PeriodTimer t;
+  t.tick_ns = high ? t800::facts::timer0_tick_ns : t800::facts::timer1_tick_ns;
+  const double tick_s = 1e-9 * t.tick_ns;
+  t.ticks = static_cast<std::uint32_t>(std::max<long long>(1, std::llround(period_s / tick_s)));
+  const sim::Duration kept = sim::Duration::ns(static_cast<std::int64_t>(t.ticks) * t.tick_ns);
+  if (record.period.ps() == 0) {
+    record.period = kept;
+    const auto asked = static_cast<std::int64_t>(std::llround(period_s * 1e9));
+    if (kept.ps() != asked * 1000) {
+      record.warnings.push_back(fmt::format(
+          "period.us = {} is not a whole number of ticks of timer {} ({} us, the clock a {}-priority process reads): "
+          "the program waits {} ticks, a period of {:.0f} us, and deadlines are judged against it",
+          static_cast<double>(asked) / 1000.0, high ? 0 : 1, t.tick_ns / 1000, high ? "high" : "low", t.ticks, kept.as_us()));
+    }
+  }
+  return t;
+}
+
+std::vector<std::vector<std::size_t>> operations_by_level(const program::ControllerShape& shape) {
+  const auto graph = program::precedence_graph(shape);
+  std::vector<std::vector<std::size_t>> out;
+  for (const auto& level : graph.levels) out.push_back(level.operations);
+  return out;
+}
+
+void PeriodLoop::charge_next(std::uint32_t period_ticks) {
+  ws_.op(Instr::ldl, next_);
+  ws_.op(Instr::ldc, period_ticks);
+  ws_.op(Instr::sum);
+  ws_.op(Instr::stl, next_);
+}
+
+void PeriodLoop::charge_end() { charge_loop_end(ws_, k_, n_); }
+
+void charge_loop_end(t800::Workspace& ws, std::uint16_t counter_slot, std::uint16_t limit_slot) {
+  ws.op(Instr::ldl, counter_slot);
+  ws.op(Instr::adc, 1);
+  ws.op(Instr::stl, counter_slot);
+  ws.op(Instr::ldl, counter_slot);
+  ws.op(Instr::ldl, limit_slot);
+  ws.op(Instr::gt);
+  ws.op(Instr::cj_not_taken);
+  ws.op(Instr::j);
+}
+
+occam::Priority priority_of(net::Priority p) { return p == net::Priority::high ? occam::Priority::high : occam::Priority::low; }
+
+void describe_record(const program::ControllerShape& shape, std::size_t levels, program::ProgramRecord& record) {
+  record.resize_levels(levels);
+  for (std::size_t i = 0; i < levels && i < shape.reference_level_us.size(); ++i) record.levels[i].reference_us = shape.reference_level_us[i];
+  record.reference_total_us = shape.reference_total_us;
+  record.outputs_name = shape.outputs_name;
+  record.output_unit = shape.output_unit;
+  record.output_names.clear();
+  for (std::size_t v : shape.outputs) record.output_names.push_back(shape.variables[v]);
+}
+
+template <class F>
+sim::Task plant_process(occam::Process& p, std::unique_ptr<program::Plant>* plant, std::size_t sample_values,
+                        std::size_t output_values, std::uint64_t periods, double period_s, ValueChannel<F>& sensors,
+                        ValueChannel<F>& actuators, program::ProgramRecord& record) {
+  std::vector<double> sample(sample_values), outputs(output_values);
+  Values<F> message{};
+  for (std::uint64_t k = 0; k < periods; ++k) {
+    (*plant)->sample(k, static_cast<double>(k) * period_s, sample);
+    for (std::size_t i = 0; i < sample_values; ++i) message[i] = static_cast<F>(sample[i]);
+    co_await sensors.out(p, message);
+    co_await actuators.in(p, message);
+    for (std::size_t i = 0; i < output_values; ++i) outputs[i] = static_cast<double>(message[i]);
+    (*plant)->apply(outputs, period_s);
+    (*plant)->observe(record);
+  }
+}
+
+template <class F>
+PlantSide<F>::PlantSide(const session::ProgramContext& ctx, const program::ControllerShape& shape)
+    : plant(ctx.controller->plant(ctx.parameters, ctx.period_s)),
+      sensors("sensors", message_bytes(shape.sample.size(), sizeof(F), ctx.topology.program_where)),
+      actuators("actuators", message_bytes(shape.outputs.size(), sizeof(F), ctx.topology.program_where)) {}
+
+template <class F>
+void PlantSide<F>::start(const session::ProgramContext& ctx, const program::ControllerShape& shape) {
+  occam::Process& robot = ctx.network.environment().create("robot", occam::Priority::high);
+  ctx.network.environment().start(robot, plant_process<F>(robot, &plant, shape.sample.size(), shape.outputs.size(), ctx.periods,
+                                                          ctx.period_s, sensors, actuators, ctx.record));
+}
+
+template struct PlantSide<float>;
+template struct PlantSide<double>;
+
+}  // namespace t800emu::kernels

@@ -1,0 +1,77 @@
+#pragma once
+// What every mapping of a controller shares: the message of values a channel carries, the
+// period kept in ticks of the timer a priority reads, the levels found by the precedence graph,
+// the environment process (the plant), and the topology's PLACE lines looked up by process.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "emulator/occam/channel.hpp"
+#include "emulator/program/controller.hpp"
+#include "emulator/program/program_record.hpp"
+#include "emulator/session/program.hpp"
+#include "emulator/sim/task.hpp"
+#include "emulator/t800/workspace.hpp"
+
+namespace t800emu::kernels {
+
+// A message of REALs; each channel is priced by the bytes its own messages have.
+inline constexpr std::size_t kMaxMessageValues = 64;
+template <class F>
+using Values = std::array<F, kMaxMessageValues>;
+template <class F>
+using ValueChannel = occam::Channel<Values<F>>;
+// Throws net::TopologyError at `where` if n values do not fit one message.
+std::uint32_t message_bytes(std::size_t n, std::size_t value_bytes, const net::SourceLocation& where);
+
+// The period in whole ticks of the timer the process's priority reads (timer 0, 1 us, at high;
+// timer 1, 64 us, at low: t800-timing.md §5). A period that is not a whole number of ticks is
+// rounded to the nearest, the record says so, and deadlines are judged against the kept one.
+struct PeriodTimer {
+  std::uint32_t ticks = 0;    // per period
+  std::uint32_t tick_ns = 0;  // of the timer read
+  static PeriodTimer for_process(const occam::Process& p, double period_s, program::ProgramRecord& record);
+};
+
+// The controller's operations by level (1-based levels, index 0 = level 1), in program order.
+std::vector<std::vector<std::size_t>> operations_by_level(const program::ControllerShape& shape);
+
+// k := k + 1; k > n test; jump back: the end of a WHILE loop over the periods, as compiled.
+void charge_loop_end(t800::Workspace& ws, std::uint16_t counter_slot, std::uint16_t limit_slot);
+
+// The loop's own code each period: next := next PLUS period (before the AFTER), and at the end
+// k := k + 1; k > n test; jump back. Slots after the controller's variables.
+class PeriodLoop {
+ public:
+  explicit PeriodLoop(t800::Workspace& ws) : ws_(ws), next_(ws.allocate(1)), k_(ws.allocate(1)), n_(ws.allocate(1)) {}
+  void charge_next(std::uint32_t period_ticks);
+  void charge_end();
+
+ private:
+  t800::Workspace& ws_;
+  std::uint16_t next_, k_, n_;
+};
+
+// The environment: each period, the plant's sample out, the outputs in and applied.
+template <class F>
+sim::Task plant_process(occam::Process& p, std::unique_ptr<program::Plant>* plant, std::size_t sample_values,
+                        std::size_t output_values, std::uint64_t periods, double period_s, ValueChannel<F>& sensors,
+                        ValueChannel<F>& actuators, program::ProgramRecord& record);
+
+occam::Priority priority_of(net::Priority p);
+
+// The record's levels, outputs and reference column from the controller's shape.
+void describe_record(const program::ControllerShape& shape, std::size_t levels, program::ProgramRecord& record);
+
+// The sensors and actuators of a controller mapping and the plant behind them, in the environment.
+template <class F>
+struct PlantSide {
+  std::unique_ptr<program::Plant> plant;
+  ValueChannel<F> sensors, actuators;
+  PlantSide(const session::ProgramContext& ctx, const program::ControllerShape& shape);
+  void start(const session::ProgramContext& ctx, const program::ControllerShape& shape);
+};
+
+}  // namespace t800emu::kernels

@@ -141,7 +141,8 @@ std::string cost_table_text() {
 }
 
 std::string parameter_row(const program::ParameterSpec& p) {
-  std::string def = p.default_value + (p.unit.empty() || p.kind == program::ParameterSpec::Kind::choice ? "" : " " + p.unit);
+  std::string def = !p.default_shown.empty() ? p.default_shown
+                    : p.default_value + (p.unit.empty() || p.kind == program::ParameterSpec::Kind::choice ? "" : " " + p.unit);
   return fmt::format("    {:<14} {:<26} default {:<12} {}\n", p.name, p.range_text(), def, p.doc);
 }
 
@@ -158,6 +159,7 @@ nlohmann::ordered_json parameters_json(const std::vector<program::ParameterSpec>
       o["maximum"] = p.maximum;
     }
     o["default"] = p.default_value;
+    if (!p.default_shown.empty()) o["default_is"] = p.default_shown;
     o["doc"] = p.doc;
     out.push_back(o);
   }

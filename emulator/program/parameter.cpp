@@ -61,15 +61,30 @@ std::string number_text(double v) { return fmt::format("{}", v); }
 }  // namespace
 
 ParameterSpec ParameterSpec::number(std::string name, std::string unit, double lo, double hi, std::string def, std::string doc) {
-  return {std::move(name), Kind::number, std::move(unit), lo, hi, std::move(def), {}, std::move(doc)};
+  ParameterSpec p;
+  p.name = std::move(name);
+  p.kind = Kind::number;
+  p.unit = std::move(unit);
+  p.minimum = lo;
+  p.maximum = hi;
+  p.default_value = std::move(def);
+  p.doc = std::move(doc);
+  return p;
 }
 ParameterSpec ParameterSpec::count(std::string name, std::string unit, std::uint64_t lo, std::uint64_t hi, std::string def,
                                    std::string doc) {
-  return {std::move(name), Kind::count, std::move(unit), static_cast<double>(lo), static_cast<double>(hi), std::move(def), {},
-          std::move(doc)};
+  ParameterSpec p = number(std::move(name), std::move(unit), static_cast<double>(lo), static_cast<double>(hi), std::move(def), std::move(doc));
+  p.kind = Kind::count;
+  return p;
 }
 ParameterSpec ParameterSpec::choice(std::string name, std::vector<std::string> choices, std::string def, std::string doc) {
-  return {std::move(name), Kind::choice, "", 0, 0, std::move(def), std::move(choices), std::move(doc)};
+  ParameterSpec p;
+  p.name = std::move(name);
+  p.kind = Kind::choice;
+  p.default_value = std::move(def);
+  p.choices = std::move(choices);
+  p.doc = std::move(doc);
+  return p;
 }
 
 std::string ParameterSpec::range_text() const {

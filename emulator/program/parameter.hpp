@@ -19,6 +19,7 @@ struct ParameterSpec {
   std::string unit;                  // "kg", "us", "" for none
   double minimum = 0, maximum = 0;   // number and count (inclusive)
   std::string default_value;         // as a user would write it ("1000", "REAL32")
+  std::string default_shown;         // for listings when the default is computed ("twice the periods + 1 s")
   std::vector<std::string> choices;  // choice
   std::string doc;
 

@@ -179,9 +179,10 @@ std::vector<ParameterSpec> session_parameters(bool periodic) {
     out.push_back(ParameterSpec::count("period.us", "us", 100, 1'000'000, "1000",
                                        "the sampling period Delta T; the program keeps it in whole ticks of the timer it waits on"));
   }
-  out.push_back(ParameterSpec::number("max.time.s", "s", kMinBoundS, kMaxBoundS, periodic ? "1" : "1000",
-                                      periodic ? "stop a run that has not ended by this emulated time (default: twice the periods, + 1 s)"
-                                               : "stop a run that has not ended by this emulated time"));
+  ParameterSpec bound = ParameterSpec::number("max.time.s", "s", kMinBoundS, kMaxBoundS, "1000",
+                                              "stop a run that has not ended by this emulated time (exit 1)");
+  if (periodic) bound.default_shown = "2 x periods x period + 1 s";
+  out.push_back(bound);
   return out;
 }
 

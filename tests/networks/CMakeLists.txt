@@ -1,7 +1,7 @@
 # Networks (issue 3): every mapping computes the single CPU's torques, the farm's protocol
 # moves the bytes its layout says, farm topologies that cannot be built are refused, the
 # classic deadlocks are reported, and `t800emu compare` works from the command line.
-add_executable(networks_tests main.cpp mapping_tests.cpp farm_tests.cpp deadlock_tests.cpp compare_tests.cpp)
+add_executable(networks_tests main.cpp mapping_tests.cpp farm_tests.cpp deadlock_tests.cpp compare_tests.cpp graph_tests.cpp)
 target_link_libraries(networks_tests PRIVATE t800emu_app Catch2::Catch2)
 target_compile_definitions(networks_tests PRIVATE T800EMU_TOPOLOGY_DIR="${PROJECT_SOURCE_DIR}/topologies"
                                                   T800EMU_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad")
@@ -25,3 +25,16 @@ network_cli_test(run_farm 0 -o "program farm" -o "^link master\\.link2 -> worker
 foreach(bad worker_gap worker_on_master unreachable_worker worker_twice no_master unknown_process two_on_node)
   network_cli_test(bad_${bad} 2 -e "${bad}\\.top:[0-9]+:[0-9]+: " -- ${BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/bad/${bad}.top)
 endforeach()
+# The precedence graph from the command line: JSON with the paper's four levels, and DOT that
+# Graphviz renders (tools/install-deps.sh installs graphviz).
+network_cli_test(graph_json 0 -o "\"kernel\": \"paper-2dof\"" -o "\"critical_path_cycles\": [1-9]" -o "\"level\": 4,"
+                 -- ${BIN} graph ${TOP}/single.top --format json)
+network_cli_test(graph_text 0 -o "^level 4: 2 operations" -o "^critical path: " -- ${BIN} graph)
+network_cli_test(graph_two_files 2 -e "graph takes one topology file, got 2" -- ${BIN} graph ${TOP}/single.top ${TOP}/farm3.top)
+find_program(DOT_PROGRAM dot REQUIRED)
+add_test(NAME networks.cli.graph_dot_renders
+         COMMAND sh -c "\"$1\" graph \"$2\" --format dot | \"$3\" -Tsvg | grep -q '<svg'" sh ${BIN} ${TOP}/farm7.top ${DOT_PROGRAM})
+network_cli_test(kernels_lists 0 -o "^  paper-2dof: " -o "^    precision +REAL32 \\| REAL64" -o "^  farm: " -- ${BIN} kernels)
+network_cli_test(param_option 0 -o "program single \\(REAL64, trig once" -- ${BIN} --param precision=REAL64 --periods 2)
+network_cli_test(param_unknown 2 -e "command line: error: unknown PARAM 'nosuch'" -- ${BIN} --param nosuch=1 --periods 2)
+network_cli_test(param_not_pair 2 -e "--param 'm1' is not NAME=VALUE" -- ${BIN} --param m1)

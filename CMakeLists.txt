@@ -12,8 +12,12 @@ option(T800EMU_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
 option(T800EMU_TESTS "Build the tests" ON)
 
 add_library(t800emu_options INTERFACE)
-target_compile_options(t800emu_options INTERFACE -Wall -Wextra -Wpedantic)
-target_include_directories(t800emu_options INTERFACE ${PROJECT_SOURCE_DIR})
+# Warnings are ours, not a user's: only while building this tree. Headers are included from the
+# tree's root ("emulator/sim/time.hpp"), installed under include/t800emu.
+target_compile_options(t800emu_options INTERFACE $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic>)
+target_compile_features(t800emu_options INTERFACE cxx_std_20)
+target_include_directories(t800emu_options INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                     $<INSTALL_INTERFACE:include/t800emu>)
 target_compile_definitions(t800emu_options INTERFACE T800EMU_VERSION="${PROJECT_VERSION}")
 if(T800EMU_SANITIZE)
   target_compile_options(t800emu_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -36,6 +40,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(emulator)
 add_subdirectory(occam_kernels)
 add_subdirectory(tools)
+include(cmake/package.cmake)  # cmake --install; find_package(t800emu CONFIG) (docs/kernels.md)
 
 if(T800EMU_TESTS)
   enable_testing()

@@ -52,7 +52,7 @@ class Instance final : public program::ControllerInstance<F> {
     }
   }
   t800::Workspace& workspace() override { return c_.workspace(); }
-  void evaluate(std::size_t op) override { c_.evaluate(ops_.at(op)); }
+  void evaluate(std::size_t op) override { c_.evaluate(ops_[op]); }  // op < ops_.size(): the shape has them all
   F value(std::size_t v) const override { return const_cast<Controller2Dof<F>&>(c_).variable(static_cast<Variable>(v)).value(); }
   void preset(std::size_t v, F x) override { c_.variable(static_cast<Variable>(v)).preset(x); }
   void shift_history() override { c_.shift_history(); }

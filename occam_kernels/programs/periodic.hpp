@@ -18,7 +18,7 @@
 namespace t800emu::kernels {
 
 // A message of REALs; each channel is priced by the bytes its own messages have.
-inline constexpr std::size_t kMaxMessageValues = 64;
+inline constexpr std::size_t kMaxMessageValues = 32;
 template <class F>
 using Values = std::array<F, kMaxMessageValues>;
 template <class F>

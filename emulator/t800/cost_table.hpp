@@ -19,6 +19,8 @@ enum class Instr : std::uint8_t {
   xdble, csngl, mint, ldtimer, tin_past, tin_wait, alt, talt, altend, altwt_ready, altwt_wait,
   taltwt_ready, taltwt_wait, enbc_ready, enbc_not_ready, enbs, enbt, disc, diss, dist,
   startp, endp, stopp, runp, in_base, out_base, outword, testerr,
+  // integer code of the kernel SDK (costed_int.hpp, control_flow.hpp, ...)
+  bsub, lb, sb, csub0, ladd, lsub, wsubdb, bcnt, lend_loop, lend_exit,
   // FPU (§4); REAL32 = sn, REAL64 = db; "typ" column
   fpldnlsn, fpldnldb, fpldzerosn, fpldzerodb, fpstnlsn, fpstnldb, fpstnli32,
   fpldnladdsn, fpldnladddb, fpldnlmulsn, fpldnlmuldb,
@@ -111,6 +113,16 @@ inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> k
     {"out (+2w)", 19, 1, 0, "T4NB 2w+19, w = words (opr 11)", 'M'},
     {"outword", 23, 1, 0, "T4NB 23 (DZ says 25); opr #F, one byte: no pfix (t800-timing.md §1)", 'L'},
     {"testerr", 3, 2, 0, "T4NB 2 + pfix", 'M'},
+    {"bsub", 1, 1, 0, "T4NB §2b (opr 2)", 'M'},
+    {"lb", 5, 1, 1, "T4NB §2b (opr 1)", 'M'},
+    {"sb", 5, 2, 1, "T4NB §2b 4 + pfix (opr #3B)", 'M'},
+    {"csub0", 3, 2, 0, "T4NB §2b 2 + pfix (opr #13)", 'M'},
+    {"ladd", 3, 2, 0, "T4NB §2b 2 + pfix (opr #16)", 'M'},
+    {"lsub", 3, 2, 0, "T4NB §2b 2 + pfix (opr #38)", 'M'},
+    {"wsubdb", 4, 2, 0, "T4NB §2b 3 + pfix (opr #81, T800)", 'M'},
+    {"bcnt", 3, 2, 0, "T4NB §2b 2 + pfix (opr #34)", 'M'},
+    {"lend (loops)", 11, 2, 4, "T4NB, DZ §2b 10 + pfix (opr #21); count and index read and written", 'M'},
+    {"lend (exits)", 6, 2, 2, "T4NB, DZ §2b 5 + pfix (opr #21); count read and written", 'M'},
     {"fpldnlsn", 3, 2, 1, "T4NB §4 2 + pfix", 'M'},
     {"fpldnldb", 4, 2, 2, "T4NB §4 3 + pfix", 'M'},
     {"fpldzerosn", 3, 2, 0, "T4NB §4 2 + pfix", 'M'},
@@ -148,6 +160,11 @@ inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> k
 }};
 
 constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std::size_t>(i)]; }
+
+// The table is indexed by Instr: a row out of place would price another instruction.
+static_assert(info(Instr::testerr).name == "testerr" && info(Instr::bsub).name == "bsub" &&
+              info(Instr::lend_exit).name == "lend (exits)" && info(Instr::fpldnlsn).name == "fpldnlsn" &&
+              info(Instr::fpudivby2).name == "fpudivby2");
 
 // Numbers that are not instruction times.
 struct Fact {

@@ -29,6 +29,11 @@ class Cost {
     const auto prefixes = static_cast<std::uint64_t>(prefix_bytes(operand));
     return Cost(in.cycles + prefixes, in.code_bytes + prefixes, in.data_words);
   }
+  // The pfix/nfix bytes `operand` needs, alone (the operand of a jump whose distance is known).
+  static constexpr Cost prefixes(std::int64_t operand) {
+    const auto n = static_cast<std::uint64_t>(prefix_bytes(operand));
+    return Cost(n, n, 0);
+  }
   // Cycles that are neither code nor data (the operand-dependent part of prod, shl, ...).
   static constexpr Cost cycles_only(std::uint64_t cycles) { return Cost(cycles, 0, 0); }
 
@@ -89,6 +94,12 @@ class Workspace {
     return slot;
   }
   std::uint16_t size_words() const { return next_slot_; }
+  // The end of an occam scope: the slots from `first` up are free again, so a declaration in a
+  // loop body takes the same slots in every iteration, and a declaration after a loop takes the
+  // slots its control block had (the kernel SDK's loops call it; control_flow.hpp).
+  void release(std::uint16_t first) {
+    if (first < next_slot_) next_slot_ = first;
+  }
 
   bool error_checks() const { return options_.error_checks; }
   const CompileOptions& options() const { return options_; }

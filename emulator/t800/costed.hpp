@@ -20,6 +20,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "emulator/t800/costed_int.hpp"
 #include "emulator/t800/workspace.hpp"
 
 namespace t800emu::t800 {
@@ -371,26 +372,6 @@ using Real64 = Real<double>;
 }  // namespace t800emu::t800
 
 namespace t800emu::t800 {
-
-// An INT32 variable in a workspace; integer code is costed instruction by instruction by its
-// callers (the maths library), next to the occam line it stands for.
-class Int32 {
- public:
-  Int32(Workspace& ws, std::int32_t initial = 0) : ws_(&ws), slot_(ws.allocate(1)), value_(initial) {}
-  std::int32_t value() const { return value_; }
-  void set(std::int32_t v) { value_ = v; }
-  std::uint16_t slot() const { return slot_; }
-  void load() const { ws_->op(Instr::ldl, slot_); }
-  void store(std::int32_t v) {
-    ws_->op(Instr::stl, slot_);
-    value_ = v;
-  }
-
- private:
-  Workspace* ws_;
-  std::uint16_t slot_;
-  std::int32_t value_;
-};
 
 // ABS (x): fpuabs, a selector-sequence op.
 template <detail::CostedValue A>

@@ -14,7 +14,7 @@ cli_test(no_arguments 0 -o "^level +timer 0" -o "^1 +[0-9.]+ us" -- ${T800EMU_BI
 cli_test(help 0 -o "usage: t800emu" -o "--format" -- ${T800EMU_BIN} --help)
 cli_test(help_short 0 -o "usage: t800emu" -- ${T800EMU_BIN} -h)
 cli_test(version 0 -o "^t800emu ${PROJECT_VERSION}$" -- ${T800EMU_BIN} --version)
-cli_test(costs 0 -o "^fpldnlsn +[0-9]+ +[0-9]+ " -o "ClockIn" -- ${T800EMU_BIN} costs)
+cli_test(costs 0 -o "^fpldnlsn +[0-9]+ +[0-9]+ " -o "^lend \\(loops\\) +11 +2 " -o "ClockIn" -- ${T800EMU_BIN} costs)
 cli_test(run_file 0 -o "topology .*single\\.top" -o "^total " -- ${T800EMU_BIN} run ${SINGLE_TOP} --periods 10)
 cli_test(run_file_without_command 0 -o "^4 +[0-9.]+ us" -- ${T800EMU_BIN} ${SINGLE_TOP} --periods 10)
 cli_test(real64 0 -o "REAL64" -- ${T800EMU_BIN} --periods 10 --precision REAL64)

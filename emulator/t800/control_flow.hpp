@@ -123,22 +123,25 @@ class SeqFor {
     if (count.value() < 0) throw RunTimeError("SEQ FOR: negative replicator count");
     if (count.value() > 0 && last > std::numeric_limits<std::int32_t>::max()) throw RunTimeError("SEQ FOR: replicator overflow");
     left_ = count.value();
-    if (count.is_constant() && count.value() == 0) return;  // no code at all
-    ws.charge(setup(ws, base, count, index_.slot(), count_slot_) + skip_test(ws, count));
+    if (!(count.is_constant() && count.value() == 0)) {  // a constant 0: no code at all
+      ws.charge(setup(ws, base, count, index_.slot(), count_slot_) + skip_test(ws, count));
+    }
+    if (left_ == 0) ws.release(index_.slot());
   }
   SeqFor(const SeqFor&) = delete;
-  ~SeqFor() { ws_->release(index_.slot()); }
 
   // The replicator index: read it as an operand, never assign it.
   const Int32& index() const { return index_; }
   bool more() const { return left_ > 0; }
   // The end of an iteration: `ldlp i; ldc offset; lend`, looping or exiting.
+  // After the last one the control block's slots are free again (released here, not in a
+  // destructor, which may run when the kernel destroys a suspended process after its workspace).
   void next() {
-    ws_->release(mark_);
     --left_;
     const bool loops = left_ > 0;
     ws_->charge(Cost::of(Instr::ldlp, index_.slot()) + Cost::of(Instr::ldc, body_) +
                 Cost::of(loops ? Instr::lend_loop : Instr::lend_exit));
+    ws_->release(loops ? mark_ : index_.slot());
     if (loops) index_.preset(index_.value() + 1);
   }
 

@@ -11,7 +11,8 @@
 //    shift-immediate code (x << 1 `dup; bsub`, << 2 `bcnt`, << 3 `ldc 0; wsubdb`, << 4 two
 //    bcnt, << 6 three, otherwise `ldc k; shl`), and so is x TIMES 2^k; x >> k is `ldc k; shr`;
 //    x << y and x >> y check the count: `x; y; ldc 33; csub0; shl`;
-//  - a commutative operator with one constant operand loads the constant first (`ldc k; x; op`);
+//  - a commutative operator with one constant operand loads the constant first (`ldc k; x; op`),
+//    but prod last (`x; ldc k; prod`: its time grows with A, here the constant);
 //  - operands are evaluated left first unless that needs more than the three registers and the
 //    right first needs fewer (then `rev` before a non-commutative op); if both orders need
 //    more, the right operand goes to a temporary at the next free slot (`right; stl t; left;
@@ -213,8 +214,9 @@ inline Word plain(const Word& l, const Word& r, Instr op, bool commutative, std:
   const WordType type = result_type(l, r);
   const char* e = first_error(l, r) != nullptr ? first_error(l, r) : error;
   if (l.is_constant() && r.is_constant()) return Word::constant(value, type, e);  // folded
-  // A commutative operator loads a constant operand first (occ21: `ldc k; ldl x; op`).
-  const bool swap = commutative && r.is_constant();
+  // A commutative operator loads a constant operand first (occ21: `ldc k; ldl x; op`), except
+  // prod, which takes it last, in A, so that its time is the constant's (`ldl x; ldc k; prod`).
+  const bool swap = op == Instr::prod_base ? l.is_constant() && !r.is_constant() : commutative && r.is_constant();
   const Operands o = swap ? both(ws, r, l, true) : both(ws, l, r, commutative);
   const bool a_is_l = swap ? !o.a_is_left : o.a_is_left;
   if (op == Instr::prod_base) extra = prod_extra(a_is_l ? l.value() : r.value());

@@ -170,6 +170,21 @@ TEST_CASE("an INT assignment charges the code occ21 emits for its expression's s
        [](Workspace& ws) { Int x(ws), a(ws, 3), b(ws, 5); x = times(a, b); },
        // ldl a; ldl b; prod; stl x
        2 * cy::ldl + (cy::prod + 2) + cy::stl},
+      {"x := a TIMES 6, a = 1000 (the constant last, in A: b = 2, the highest set bit of 6)",
+       [](Workspace& ws) { Int x(ws), a(ws, 1000); x = times(a, 6); },
+       // ldl a; ldc 6; prod; stl x
+       cy::ldl + cy::ldc + (cy::prod + 2) + cy::stl},
+      {"x := 6 TIMES a, a = 1000 (the same code)", [](Workspace& ws) { Int x(ws), a(ws, 1000); x = times(6, a); },
+       cy::ldl + cy::ldc + (cy::prod + 2) + cy::stl},
+      {"x := 3 * a (mul: the constant first)", [](Workspace& ws) { Int x(ws), a(ws, 1000); x = 3 * a; },
+       // ldc 3; ldl a; mul; stl x
+       cy::ldc + cy::ldl + cy::mul + cy::stl},
+      {"x := (a + b) * 2 (dup; add on the stack result)",
+       [](Workspace& ws) { Int x(ws), a(ws, 1), b(ws, 2); x = (a + b) * 2; },
+       // ldl a; ldl b; add; dup; add; stl x
+       2 * cy::ldl + cy::add + cy::dup + cy::add + cy::stl},
+      {"x := a << 4 (two bcnt)", [](Workspace& ws) { Int x(ws), a(ws, 3); x = a << 4; },
+       cy::ldl + 2 * cy::bcnt + cy::stl},
       {"x := a TIMES 4 (bcnt)", [](Workspace& ws) { Int x(ws), a(ws, 3); x = times(a, 4); },
        // ldl a; bcnt; stl x
        cy::ldl + cy::bcnt + cy::stl},
@@ -242,6 +257,9 @@ TEST_CASE("BYTE arithmetic is checked into 0..255, or masked for the modulo oper
        2 * cy::ldl + cy::add + cy::ldc + 2 * kPrefix + cy::csub0 + cy::stl},
       {"c := b + b without checks", [](Workspace& ws) { Byte c(ws), b(ws, 3); c = b + b; },
        2 * cy::ldl + cy::add + cy::stl, kNoChecks},
+      {"c := d + 1 (adc 1; ldc 256; csub0)", [](Workspace& ws) { Byte c(ws), d(ws, 5); c = d + 1; },
+       // ldl d; adc 1; pfix 1; pfix 0; ldc 0; csub0; stl c
+       cy::ldl + cy::adc + cy::ldc + 2 * kPrefix + cy::csub0 + cy::stl},
       {"c := b PLUS b (bsub; ldc 255; and)", [](Workspace& ws) { Byte c(ws), b(ws, 200); c = plus(b, b); },
        // ldl b; ldl b; bsub; pfix 15; ldc 15; and; stl c
        2 * cy::ldl + cy::bsub + cy::ldc + 1 * kPrefix + cy::and_ + cy::stl},
@@ -363,6 +381,12 @@ TEST_CASE("an IF tests each condition in turn and jumps out of the branch that r
        },
        // ldl a; ldl b; gt; eqc 0; cj T (not taken); ldl d; ldl c; gt; cj L (not taken); T: x := 1; j
        test1 + cy::eqc + cy::cj_not + 2 * cy::ldl + cy::gt + cy::cj_not + branch},
+      {"WHILE-style (i < n) AND (s > 0), both hold: ldl n; ldl i; gt; cj; ldl s; ldc 0; gt; cj",
+       [](Workspace& ws) {
+         Int x(ws), i(ws, 0), n(ws, 3), s(ws, 4);
+         if (when(ws, (i < n) && (s > 0))) x = 1;
+       },
+       2 * cy::ldl + cy::gt + cy::cj_not + cy::ldl + cy::ldc + cy::gt + cy::cj_not + branch},
       {"a <> b before a cj: diff alone",
        [](Workspace& ws) {
          Int x(ws), a(ws, 1), b(ws, 2);

@@ -71,9 +71,11 @@ struct FarmSetup {
 // own bookkeeping (loop counters, busy/ready/sent flags, the header and operand buffer).
 template <class F>
 struct Master {
-  Master(occam::Process& p, const FarmSetup& s, FarmRoutes r, std::vector<FarmChannel*> d, std::vector<FarmChannel*> u)
+  Master(occam::Process& p, const FarmSetup& s, FarmRoutes r, std::vector<FarmChannel*> d, std::vector<FarmChannel*> u,
+         std::uint32_t period_ticks)
       : c(s.controller->create<F>(p, s.memory, *s.values)),
         ws(c->workspace()),
+        loop(ws, s.periods, period_ticks),
         shape(*s.shape),
         routes(std::move(r)),
         down(std::move(d)),
@@ -90,6 +92,7 @@ struct Master {
 
   std::unique_ptr<program::ControllerInstance<F>> c;
   t800::Workspace& ws;
+  PeriodLoop loop;  // the period loop's next, k and n
   const program::ControllerShape& shape;
   FarmRoutes routes;
   std::vector<FarmChannel*> down, up;
@@ -98,7 +101,7 @@ struct Master {
   std::vector<bool> ready;
   std::size_t outstanding = 0;
   FarmPacket header{}, values{};
-  std::uint16_t loop_slot = ws.allocate(3);
+  t800::Int unit{ws};  // the unit being sent, in the header
   std::uint16_t busy_slot = ws.allocate(1);   // pointer to BOOL busy[workers]
   std::uint16_t ready_slot = ws.allocate(1);  // pointer to BOOL ready[variables]
   std::uint16_t header_slot = ws.allocate(3);
@@ -140,7 +143,7 @@ sim::Task send_work(occam::Process& p, Master<F>& m, std::size_t op, std::size_t
   t800::Workspace& ws = m.ws;
   ws.op(Instr::ldc, static_cast<std::int64_t>(op));
   ws.op(Instr::stl, m.header_slot);
-  ws.op(Instr::ldl, m.loop_slot + 1);
+  ws.op(Instr::ldl, m.unit.slot());
   ws.op(Instr::stl, m.header_slot + 1);
   ws.op(Instr::ldc, static_cast<std::int64_t>(s.reads.size()));
   ws.op(Instr::stl, m.header_slot + 2);
@@ -188,9 +191,7 @@ sim::Task run_level(occam::Process& p, Master<F>& m, const std::vector<std::size
     }
     co_await send_work(p, m, units[next], worker);
     ++next;
-    m.ws.op(Instr::ldl, m.loop_slot + 1);
-    m.ws.op(Instr::adc, 1);
-    m.ws.op(Instr::stl, m.loop_slot + 1);
+    m.unit = m.unit + 1;
   }
 }
 
@@ -198,9 +199,9 @@ template <class F>
 sim::Task farm_master(occam::Process& p, FarmSetup s, FarmRoutes routes, std::vector<FarmChannel*> down,
                       std::vector<FarmChannel*> up, ValueChannel<F>& sensors, ValueChannel<F>& actuators,
                       program::ProgramRecord& record) {
-  Master<F> m(p, s, std::move(routes), std::move(down), std::move(up));
-  t800::Workspace& ws = m.ws;
   const PeriodTimer timer = PeriodTimer::for_process(p, s.period_s, record);
+  Master<F> m(p, s, std::move(routes), std::move(down), std::move(up), timer.ticks);
+  PeriodLoop& loop = m.loop;
   const auto& shape = *s.shape;
   const std::size_t levels = s.levels->size();
   std::vector<std::uint32_t> t(levels + 1);
@@ -209,10 +210,7 @@ sim::Task farm_master(occam::Process& p, FarmSetup s, FarmRoutes routes, std::ve
   co_await occam::Timer::read(p, next);
   Values<F> sample{}, out{};
   for (std::uint64_t k = 0; k < s.periods; ++k) {
-    ws.op(Instr::ldl, m.loop_slot);
-    ws.op(Instr::ldc, timer.ticks);
-    ws.op(Instr::sum);
-    ws.op(Instr::stl, m.loop_slot);
+    loop.charge_next();
     next += timer.ticks;
     co_await occam::Timer::wait_after(p, next);
     const sim::Time sampled = p.now();
@@ -231,7 +229,7 @@ sim::Task farm_master(occam::Process& p, FarmSetup s, FarmRoutes routes, std::ve
     for (std::size_t i = 0; i < shape.outputs.size(); ++i) out[i] = m.c->value(shape.outputs[i]);
     co_await actuators.out(p, out);
     m.c->shift_history();
-    charge_loop_end(ws, static_cast<std::uint16_t>(m.loop_slot + 2), static_cast<std::uint16_t>(m.loop_slot + 1));
+    loop.end_iteration();
 
     const sim::Duration latency = p.now() - sampled;
     // The loop's own instructions end this period's work (tin spends them anyway, at once).

@@ -9,7 +9,6 @@
 
 namespace t800emu::kernels {
 
-using t800::Instr;
 
 std::uint32_t message_bytes(std::size_t n, std::size_t value_bytes, const net::SourceLocation& where) {
   if (n > kMaxMessageValues) {
@@ -45,24 +44,24 @@ std::vector<std::vector<std::size_t>> operations_by_level(const program::Control
   return out;
 }
 
-void PeriodLoop::charge_next(std::uint32_t period_ticks) {
-  ws_.op(Instr::ldl, next_);
-  ws_.op(Instr::ldc, period_ticks);
-  ws_.op(Instr::sum);
-  ws_.op(Instr::stl, next_);
+PeriodLoop::PeriodLoop(t800::Workspace& ws, std::uint64_t periods, std::uint32_t period_ticks, Kind kind)
+    : next_(ws),
+      k_(ws),
+      n_(ws, static_cast<std::int32_t>(periods)),
+      period_ticks_(static_cast<std::int32_t>(period_ticks)),
+      kind_(kind),
+      loop_(ws) {
+  (void)loop_.test(test());  // the entry test, before the first period (no time is read yet)
 }
 
-void PeriodLoop::charge_end() { charge_loop_end(ws_, k_, n_); }
+t800::Cond PeriodLoop::test() { return kind_ == Kind::forever ? t800::Cond::constant(true) : k_ < n_; }
 
-void charge_loop_end(t800::Workspace& ws, std::uint16_t counter_slot, std::uint16_t limit_slot) {
-  ws.op(Instr::ldl, counter_slot);
-  ws.op(Instr::adc, 1);
-  ws.op(Instr::stl, counter_slot);
-  ws.op(Instr::ldl, counter_slot);
-  ws.op(Instr::ldl, limit_slot);
-  ws.op(Instr::gt);
-  ws.op(Instr::cj_not_taken);
-  ws.op(Instr::j);
+void PeriodLoop::charge_next() { next_ = t800::plus(next_, period_ticks_); }
+
+bool PeriodLoop::end_iteration() {
+  if (kind_ == Kind::forever) return loop_.test(test());
+  k_ = k_ + 1;
+  return loop_.test(test());
 }
 
 occam::Priority priority_of(net::Priority p) { return p == net::Priority::high ? occam::Priority::high : occam::Priority::low; }

@@ -13,6 +13,7 @@
 #include "emulator/program/program_record.hpp"
 #include "emulator/session/program.hpp"
 #include "emulator/sim/task.hpp"
+#include "emulator/t800/kernel_sdk.hpp"
 #include "emulator/t800/workspace.hpp"
 
 namespace t800emu::kernels {
@@ -38,20 +39,32 @@ struct PeriodTimer {
 // The controller's operations by level (1-based levels, index 0 = level 1), in program order.
 std::vector<std::vector<std::size_t>> operations_by_level(const program::ControllerShape& shape);
 
-// k := k + 1; k > n test; jump back: the end of a WHILE loop over the periods, as compiled.
-void charge_loop_end(t800::Workspace& ws, std::uint16_t counter_slot, std::uint16_t limit_slot);
-
-// The loop's own code each period: next := next PLUS period (before the AFTER), and at the end
-// k := k + 1; k > n test; jump back. Slots after the controller's variables.
+// The period loop as the occam program writes it, charged by the kernel SDK:
+//   INT next, k, n:                     -- after the controller's variables
+//   SEQ
+//     tim ? next
+//     k, n := 0, periods
+//     WHILE k < n
+//       SEQ
+//         next := next PLUS period      -- charge_next(), before tim ? AFTER next
+//         ... the period's work ...
+//         k := k + 1                    -- end_iteration(): then the test and the jump back
+// or, for a process that serves until the network stops (a pipeline stage), WHILE TRUE: only
+// the jump back.
 class PeriodLoop {
  public:
-  explicit PeriodLoop(t800::Workspace& ws) : ws_(ws), next_(ws.allocate(1)), k_(ws.allocate(1)), n_(ws.allocate(1)) {}
-  void charge_next(std::uint32_t period_ticks);
-  void charge_end();
+  enum class Kind { counted, forever };
+  PeriodLoop(t800::Workspace& ws, std::uint64_t periods, std::uint32_t period_ticks, Kind kind = Kind::counted);
+  void charge_next();
+  // The end of one period's work: k := k + 1, the jump back and the test. False after the last.
+  bool end_iteration();
 
  private:
-  t800::Workspace& ws_;
-  std::uint16_t next_, k_, n_;
+  t800::Int next_, k_, n_;
+  std::int32_t period_ticks_;
+  Kind kind_;
+  t800::While loop_;
+  t800::Cond test();
 };
 
 // The environment: each period, the plant's sample out, the outputs in and applied.

@@ -64,9 +64,8 @@ template <class F>
 sim::Task stage_process(occam::Process& p, Stage s, ValueChannel<F>* input, ValueChannel<F>* output,
                         program::ProgramRecord& record, PipelineClock& clock) {
   auto c = s.controller->create<F>(p, s.memory, *s.values);
-  t800::Workspace& ws = c->workspace();
-  PeriodLoop loop(ws);
   const PeriodTimer timer = PeriodTimer::for_process(p, s.period_s, record);
+  PeriodLoop loop(c->workspace(), s.periods, timer.ticks, PeriodLoop::Kind::forever);
   const auto& shape = *s.shape;
   std::uint32_t next = 0;
   if (s.first) co_await occam::Timer::read(p, next);
@@ -75,7 +74,7 @@ sim::Task stage_process(occam::Process& p, Stage s, ValueChannel<F>* input, Valu
     sim::Time started;
     if (s.first) {
       next += timer.ticks;
-      loop.charge_next(timer.ticks);
+      loop.charge_next();
       co_await occam::Timer::wait_after(p, next);
       clock.sampled.push_back(p.now());
       started = p.now();
@@ -110,7 +109,7 @@ sim::Task stage_process(occam::Process& p, Stage s, ValueChannel<F>* input, Valu
       record.add_outputs<F>(std::span<const F>(message.data(), shape.outputs.size()));
     }
     if (s.first) c->shift_history();
-    ws.op(t800::Instr::j);
+    loop.end_iteration();
     // This stage's share of a period: from its input to its output done (the next period's
     // input cannot be taken sooner).
     if (p.now() - started > record.cycle_worst) record.cycle_worst = p.now() - started;

@@ -25,8 +25,8 @@ template <class F>
 sim::Task controller_process(occam::Process& p, Setup s, ValueChannel<F>& sensors, ValueChannel<F>& actuators,
                              program::ProgramRecord& record) {
   auto c = s.controller->create<F>(p, s.memory, *s.values);
-  PeriodLoop loop(c->workspace());
   const PeriodTimer timer = PeriodTimer::for_process(p, s.period_s, record);
+  PeriodLoop loop(c->workspace(), s.periods, timer.ticks);
   const auto& shape = *s.shape;
   const std::size_t levels = s.levels->size();
   std::vector<std::uint32_t> t(levels + 1);
@@ -35,7 +35,7 @@ sim::Task controller_process(occam::Process& p, Setup s, ValueChannel<F>& sensor
   co_await occam::Timer::read(p, next);  // tim ? next
   Values<F> sample{}, out{};
   for (std::uint64_t k = 0; k < s.periods; ++k) {
-    loop.charge_next(timer.ticks);  // next := next PLUS period; tim ? AFTER next
+    loop.charge_next();  // next := next PLUS period; tim ? AFTER next
     next += timer.ticks;
     co_await occam::Timer::wait_after(p, next);
     const sim::Time sampled = p.now();
@@ -54,7 +54,7 @@ sim::Task controller_process(occam::Process& p, Setup s, ValueChannel<F>& sensor
     for (std::size_t i = 0; i < shape.outputs.size(); ++i) out[i] = c->value(shape.outputs[i]);
     co_await actuators.out(p, out);  // actuators ! tau1; tau2
     c->shift_history();
-    loop.charge_end();
+    loop.end_iteration();
     const sim::Duration latency = p.now() - sampled;
     // The loop's own instructions end this period's work (tin spends them anyway, at once).
     co_await p.spend();

@@ -23,6 +23,8 @@ Network::Network(const Topology& topology) : environment_(kernel_) {
   }
 }
 
+Network::~Network() { kernel_.destroy_unfinished(); }
+
 bool Network::join(occam::ChannelBase& c, const std::string& from, const std::string& to) {
   if (from == to) return true;  // a soft channel
   for (auto& conn : connections_) {

@@ -17,6 +17,9 @@ namespace t800emu::net {
 class Network {
  public:
   explicit Network(const Topology& topology);
+  // Destroys the frames of the processes that never ended first, while the links, processors,
+  // processes and the environment they point to are still there (task.hpp, "Coroutine rules").
+  ~Network();
   Network(const Network&) = delete;
   Network& operator=(const Network&) = delete;
 

@@ -1,6 +1,7 @@
 #include "emulator/sim/kernel.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace t800emu::sim {
 
@@ -19,10 +20,22 @@ std::coroutine_handle<> Task::FinalAwaiter::await_suspend(Handle h) noexcept {
   return std::noop_coroutine();
 }
 
-Kernel::~Kernel() {
-  for (auto& s : spawned_) {
-    if (s.handle) s.handle.destroy();
+Kernel::~Kernel() { destroy_unfinished(); }
+
+void Kernel::destroy_unfinished() {
+  // By index, and each handle taken from its slot first: a destructor in a frame may use the
+  // kernel (spawn, say) while this runs.
+  for (std::size_t slot = 0; slot < spawned_.size(); ++slot) {
+    if (!spawned_[slot].handle) continue;
+    const Task::Handle h = std::exchange(spawned_[slot].handle, {});
+    spawned_[slot].name.clear();
+    free_slots_.push_back(slot);
+    --live_;
+    h.destroy();
   }
+  heap_.clear();
+  now_ordinary_ = {};
+  now_late_ = {};
 }
 
 void Kernel::push(const Event& e) {

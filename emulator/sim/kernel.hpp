@@ -88,6 +88,13 @@ class Kernel {
     return true;
   }
 
+  // Destroys the frame of every top-level task that has not ended (blocked at a deadlock or
+  // the time bound), and drops every pending event, as some would resume those frames: the run
+  // cannot go on (a later run() finds nothing to do). Calling it again does nothing. ~Kernel
+  // calls it, but an owner must call it sooner when a frame may reference what it destroys
+  // before the kernel (task.hpp, "Coroutine rules"): net::Network does, before its members go.
+  void destroy_unfinished();
+
   std::size_t unfinished() const { return live_; }
   // Frames of top-level tasks alive now (spawned, not yet ended), and the bookkeeping slots held
   // for them (reused as tasks end): both stay bounded when processes end as fast as they start.

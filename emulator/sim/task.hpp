@@ -13,6 +13,13 @@
 //    awaiter; a top-level task's exception leaves Kernel::run() as a ProcessError naming it.
 //  - Coroutines take their parameters by value (or by reference to objects that outlive the
 //    run, such as processors and channels); never write a capturing lambda as a coroutine.
+//  - Frames die before anything they reference. A task that never ends (blocked at a deadlock
+//    or the time bound) keeps its frame until Kernel::destroy_unfinished(), which ~Kernel
+//    calls, too late for a kernel declared before what its frames use. So whoever owns the
+//    kernel together with such objects calls destroy_unfinished() before destroying them:
+//    ~net::Network does so first, before its links, processors, processes and environment go;
+//    an owner of channels or records that are destroyed before the Network (a program instance
+//    declared after it, say) must call network.kernel().destroy_unfinished() before them.
 #include <array>
 #include <coroutine>
 #include <cstddef>

@@ -38,12 +38,18 @@ void Kernel::destroy_unfinished() {
   now_late_ = {};
 }
 
+void Kernel::NowQueue::make_room() {
+  if (head == 0 || 2 * head < events.size()) return;  // more than half is live: let it grow
+  events.erase(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(head));
+  head = 0;
+}
+
 void Kernel::push(const Event& e) {
   if (e.at == now_) {
     // Each FIFO holds events of one time only, so it stays in (time, sequence) order.
     NowQueue& q = (e.seq & kLate) == 0 ? now_ordinary_ : now_late_;
     if (q.empty() || q.events.back().at == now_) {
-      q.events.push_back(e);
+      q.push(e);
       return;
     }
   }

@@ -2,6 +2,7 @@
 // The discrete-event kernel: one queue of events in a total order, (time, sequence), so that the
 // same input always runs the same way (architecture.md §2). It knows nothing of the T800.
 #include <coroutine>
+#include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <stdexcept>
@@ -101,6 +102,11 @@ class Kernel {
   std::size_t live_frames() const { return live_; }
   std::size_t frame_slots() const { return spawned_.size(); }
   std::uint64_t events_processed() const { return events_processed_; }
+  // Events the queue's storage can hold without growing: it follows the events queued at once,
+  // not the events run (an instant of a million zero-time rendezvous stays small).
+  std::size_t queued_capacity() const {
+    return heap_.capacity() + now_ordinary_.events.capacity() + now_late_.events.capacity();
+  }
 
   // co_await kernel.delay(d): resume after d of simulated time.
   struct DelayAwaiter {
@@ -132,12 +138,22 @@ class Kernel {
   };
 
   // Events scheduled for the time the clock stands at, in the order scheduled; emptied (and so
-  // holding one time only) before the clock moves on.
+  // holding one time only) before the clock moves on. An instant can run for ever (zero-time
+  // rendezvous on the Environment), so the consumed events are dropped, not only at its end:
+  // when the vector is full and they fill half of it, the rest moves to the front instead of
+  // the vector growing. It grows only when more than half of it is live, so its capacity stays
+  // below four times the most events queued at once; each move of m events follows at least m
+  // pops, so the cost per event stays constant, and only on a push that would reallocate.
   struct NowQueue {
     std::vector<Event> events;
     std::size_t head = 0;  // the first unprocessed event
     bool empty() const { return head == events.size(); }
     const Event& front() const { return events[head]; }
+    void push(const Event& e) {
+      if (events.size() == events.capacity()) [[unlikely]] make_room();
+      events.push_back(e);
+    }
+    void make_room();  // out of line: push's common path stays as short as a plain push_back
     void pop_into(Event& out) {
       out = events[head++];
       if (head == events.size()) {

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "emulator/occam/usage_error.hpp"
+#include "emulator/sim/invariant_error.hpp"
 #include "emulator/t800/cost_table.hpp"
 
 namespace t800emu::link {
@@ -362,7 +364,7 @@ void Link::start_output(Side from, occam::Process& p, occam::ChannelBase& c, con
   materialize();  // the other side's data and acks now share the wires with the run's
   Sender& s = senders_[index(from)];
   if (s.process != nullptr) {
-    throw std::logic_error("two processes output on link " + name_ + " from side " + to_string(from));
+    throw occam::UsageError("two processes output on link " + name_ + " from side " + to_string(from));
   }
   s.process = &p;
   s.channel = &c;
@@ -377,7 +379,7 @@ bool Link::start_input(Side from, occam::Process& p, occam::ChannelBase& c, void
   materialize();  // the ack of a held byte shares the wire with the other direction's run
   Receiver& r = receivers_[index(from)];
   if (r.process != nullptr) {
-    throw std::logic_error("two processes input on link " + name_ + " from side " + to_string(from));
+    throw occam::UsageError("two processes input on link " + name_ + " from side " + to_string(from));
   }
   r.process = &p;
   r.current = &c;
@@ -418,7 +420,7 @@ void Link::post_data(Side from) {
 void Link::post_ack(Side from) {
   const Receiver& r = receivers_[index(from)];
   Wire& w = wires_[index(other(from))];
-  if (w.ack_waiting) throw std::logic_error("link " + name_ + ": two acks waiting on one wire");
+  if (w.ack_waiting) throw sim::InvariantError("link " + name_ + ": two acks waiting on one wire");
   w.ack_waiting = true;
   w.ack_ready = now();
   w.ack_byte = r.byte;
@@ -588,7 +590,7 @@ void Link::on_ack_end(void* self, std::uint64_t from) {
 // (Scheduler::make_ready_after_instant): in slot order, whatever the order of the link events.
 void Link::wake(occam::Process& p) {
   if (replaying_ && replay_now_ != kernel_.now()) {
-    throw std::logic_error("link " + name_ + ": a replayed event would wake " + p.name() + " in the past");
+    throw sim::InvariantError("link " + name_ + ": a replayed event would wake " + p.name() + " in the past");
   }
   p.where().make_ready_after_instant(p);
 }

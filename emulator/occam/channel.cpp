@@ -1,6 +1,6 @@
 #include "emulator/occam/channel.hpp"
 
-#include <stdexcept>
+#include "emulator/occam/usage_error.hpp"
 
 namespace t800emu::occam {
 
@@ -21,7 +21,7 @@ sim::Task ChannelBase::output_bytes(Process& p, const void* src, std::uint32_t b
   }
   p.charge(Operation::output, bytes);
   co_await p.spend();
-  if (writer_ != nullptr) throw std::logic_error("two processes output to channel " + name_);
+  if (writer_ != nullptr) throw UsageError("two processes output to channel " + name_);
   if (reader_ != nullptr) {
     // Second to arrive: copy, reschedule the reader, continue.
     copy(reader_dst_, src);
@@ -43,7 +43,7 @@ sim::Task ChannelBase::input_bytes(Process& p, void* dst, std::uint32_t bytes) {
   }
   p.charge(Operation::input, bytes);
   co_await p.spend();
-  if (reader_ != nullptr) throw std::logic_error("two processes input from channel " + name_);
+  if (reader_ != nullptr) throw UsageError("two processes input from channel " + name_);
   if (writer_ != nullptr) {
     copy(dst, writer_src_);
     Process* w = std::exchange(writer_, nullptr);

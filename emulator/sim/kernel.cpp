@@ -175,16 +175,7 @@ Kernel::Outcome Kernel::run(Time limit) {
       in_ordinary_event_ = (e.seq & kLate) == 0;
       e.fn(e.target, e.arg);
     }
-    if (failure_) {
-      auto f = std::exchange(failure_, nullptr);
-      try {
-        std::rethrow_exception(f);
-      } catch (const std::exception& ex) {
-        throw ProcessError(failed_name_, ex.what());
-      } catch (...) {
-        throw ProcessError(failed_name_, "unknown exception");
-      }
-    }
+    if (failure_) throw ProcessError(failed_name_, std::exchange(failure_, nullptr));
   }
   limit_ = Time::max();
   return unfinished() == 0 ? Outcome::finished : Outcome::idle;

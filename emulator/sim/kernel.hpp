@@ -5,25 +5,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "emulator/sim/process_error.hpp"
 #include "emulator/sim/task.hpp"
 #include "emulator/sim/time.hpp"
 
 namespace t800emu::sim {
-
-// An exception thrown inside a process, re-raised from Kernel::run() with the process's name.
-class ProcessError : public std::runtime_error {
- public:
-  ProcessError(std::string process, const std::string& what)
-      : std::runtime_error("process '" + process + "': " + what), process_(std::move(process)) {}
-  const std::string& process() const { return process_; }
-
- private:
-  std::string process_;
-};
 
 // Cancellation is lazy (as SystemC's sc_event::cancel): an event may carry a guard, a counter
 // owned by whoever scheduled it; the event fires only if the counter still holds the value it

@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
 #include "emulator/occam/alt.hpp"
+#include "emulator/occam/usage_error.hpp"
 #include "link_harness.hpp"
 
 using namespace t800emu;
@@ -487,7 +489,15 @@ TEST_CASE("two processes outputting on one direction at once is an error", "[lin
   Time t1, t2;
   launch(a, "out1", [&](Process& p) { return output_once(p, c, std::uint8_t{1}, t1); });
   launch(a, "out2", [&](Process& p) { return output_once(p, c, std::uint8_t{2}, t2); });
-  REQUIRE_THROWS_AS(k.run(), sim::ProcessError);
+  try {
+    k.run();
+    FAIL("run() returned");
+  } catch (const sim::ProcessError& e) {
+    // The program's fault (occam::UsageError), not a broken invariant of the link model.
+    CHECK_FALSE(e.internal());
+    CHECK_THROWS_AS(std::rethrow_exception(e.cause()), occam::UsageError);
+    CHECK(std::string(e.what()) == "process 'A:out2': two processes output on link L from side a");
+  }
 }
 
 TEST_CASE("a link runs at 5, 10 or 20 Mbit/s only", "[link]") {

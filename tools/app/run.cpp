@@ -139,7 +139,11 @@ report::RunSummary run_topology(const net::Topology& topology, const RunOptions&
   try {
     outcome = network.kernel().run(limit);
   } catch (const sim::ProcessError& e) {
-    throw EmulationError(fmt::format("emulation error at {}: {}", network.kernel().now(), e.what()));
+    std::string what = fmt::format("emulation error at {}: {}", network.kernel().now(), e.what());
+    // A broken invariant is the emulator's bug, not the program's: it leaves as a logic_error,
+    // which the command line reports as an internal error (exit 3), not exit 1.
+    if (e.internal()) throw std::logic_error(what);
+    throw EmulationError(what);
   }
   if (outcome == sim::Kernel::Outcome::idle) {
     throw EmulationError(fmt::format("deadlock at {}: every process is blocked and nothing is pending\n{}",

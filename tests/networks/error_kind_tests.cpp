@@ -1,0 +1,83 @@
+// Whose fault a failure is decides how the command line ends (tests/cli): a broken invariant of
+// the emulator itself leaves run_topology as a std::logic_error, which t800emu reports as an
+// internal error (exit 3); an emulated program that breaks an occam rule (two processes
+// outputting to one channel) is an EmulationError (exit 1), as a deadlock is.
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "emulator/net/topology.hpp"
+#include "emulator/occam/channel.hpp"
+#include "tools/app/run.hpp"
+
+using namespace t800emu;
+
+namespace {
+
+using Word = occam::Channel<std::int32_t>;
+
+// As the link model's checks do when its state is inconsistent, after 10 cycles of work.
+sim::Task break_an_invariant(occam::Process& p) {
+  p.charge(10);
+  co_await p.spend();
+  throw std::logic_error("link L: two acks waiting on one wire");
+}
+
+sim::Task output_one(occam::Process& p, Word& c) { co_await c.out(p, 1); }
+
+struct Channels final : kernels::ProgramInstance {
+  Word c{"shared"};
+};
+
+void start(net::Network& n, const std::string& name, auto body) {
+  t800::Processor& cpu = *n.processor("cpu");
+  occam::Process& p = cpu.create(name, occam::Priority::high);
+  cpu.start(p, body(p));
+}
+
+constexpr const char* kOneNode = "NODE cpu : T800\nPROGRAM faulty\nPLACE worker ON cpu\n";
+
+void run_faulty(kernels::ProgramTable programs) {
+  app::RunOptions o;
+  o.periods = 1;
+  o.programs = std::move(programs);
+  app::run_topology(net::parse_topology(kOneNode, "faulty.top"), o);
+}
+
+}  // namespace
+
+TEST_CASE("a broken invariant inside a process ends the run as an internal error, not an emulation error",
+          "[networks][errors]") {
+  kernels::ProgramTable programs{{"faulty", [](const net::Topology&, net::Network& n, const kernels::ControlLoopConfig&,
+                                               kernels::ControlRecord&) {
+    start(n, "worker", [](occam::Process& p) { return break_an_invariant(p); });
+    return std::unique_ptr<kernels::ProgramInstance>(std::make_unique<Channels>());
+  }}};
+  std::string internal, emulation;
+  try {
+    run_faulty(programs);
+  } catch (const app::EmulationError& e) {
+    emulation = e.what();
+  } catch (const std::logic_error& e) {
+    internal = e.what();
+  }
+  CHECK(emulation.empty());
+  // The time and the process, as for any failure: 10 cycles at 20 MHz.
+  CHECK(internal == "emulation error at 0.500 us: process 'cpu:worker': link L: two acks waiting on one wire");
+}
+
+TEST_CASE("two processes outputting to one channel are the program's fault: an emulation error", "[networks][errors]") {
+  kernels::ProgramTable programs{{"faulty", [](const net::Topology&, net::Network& n, const kernels::ControlLoopConfig&,
+                                               kernels::ControlRecord&) {
+    auto ch = std::make_unique<Channels>();
+    Word& c = ch->c;
+    start(n, "worker", [&c](occam::Process& p) { return output_one(p, c); });
+    start(n, "other", [&c](occam::Process& p) { return output_one(p, c); });
+    return std::unique_ptr<kernels::ProgramInstance>(std::move(ch));
+  }}};
+  CHECK_THROWS_MATCHES(run_faulty(programs), app::EmulationError,
+                       Catch::Message("emulation error at 2.700 us: process 'cpu:other': two processes output to channel shared"));
+}

@@ -218,7 +218,11 @@ sim::Kernel::Outcome Session::advance(sim::Time limit) {
   try {
     return network.kernel().run(std::min(limit, state_->bound));
   } catch (const sim::ProcessError& e) {
-    throw EmulationError(fmt::format("emulation error at {}: {}", network.kernel().now(), e.what()));
+    std::string what = fmt::format("emulation error at {}: {}", network.kernel().now(), e.what());
+    // A broken invariant is the emulator's bug, not the program's: it leaves as a logic_error,
+    // which the command line reports as an internal error (exit 3), not exit 1.
+    if (e.internal()) throw std::logic_error(what);
+    throw EmulationError(what);
   }
 }
 

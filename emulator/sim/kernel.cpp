@@ -1,6 +1,7 @@
 #include "emulator/sim/kernel.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace t800emu::sim {
 
@@ -19,10 +20,28 @@ std::coroutine_handle<> Task::FinalAwaiter::await_suspend(Handle h) noexcept {
   return std::noop_coroutine();
 }
 
-Kernel::~Kernel() {
-  for (auto& s : spawned_) {
-    if (s.handle) s.handle.destroy();
+Kernel::~Kernel() { destroy_unfinished(); }
+
+void Kernel::destroy_unfinished() {
+  // By index, and each handle taken from its slot first: a destructor in a frame may use the
+  // kernel (spawn, say) while this runs.
+  for (std::size_t slot = 0; slot < spawned_.size(); ++slot) {
+    if (!spawned_[slot].handle) continue;
+    const Task::Handle h = std::exchange(spawned_[slot].handle, {});
+    spawned_[slot].name.clear();
+    free_slots_.push_back(slot);
+    --live_;
+    h.destroy();
   }
+  heap_.clear();
+  now_ordinary_ = {};
+  now_late_ = {};
+}
+
+void Kernel::NowQueue::make_room() {
+  if (head == 0 || 2 * head < events.size()) return;  // more than half is live: let it grow
+  events.erase(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(head));
+  head = 0;
 }
 
 void Kernel::push(const Event& e) {
@@ -30,7 +49,7 @@ void Kernel::push(const Event& e) {
     // Each FIFO holds events of one time only, so it stays in (time, sequence) order.
     NowQueue& q = (e.seq & kLate) == 0 ? now_ordinary_ : now_late_;
     if (q.empty() || q.events.back().at == now_) {
-      q.events.push_back(e);
+      q.push(e);
       return;
     }
   }
@@ -156,16 +175,7 @@ Kernel::Outcome Kernel::run(Time limit) {
       in_ordinary_event_ = (e.seq & kLate) == 0;
       e.fn(e.target, e.arg);
     }
-    if (failure_) {
-      auto f = std::exchange(failure_, nullptr);
-      try {
-        std::rethrow_exception(f);
-      } catch (const std::exception& ex) {
-        throw ProcessError(failed_name_, ex.what());
-      } catch (...) {
-        throw ProcessError(failed_name_, "unknown exception");
-      }
-    }
+    if (failure_) throw ProcessError(failed_name_, std::exchange(failure_, nullptr));
   }
   limit_ = Time::max();
   return unfinished() == 0 ? Outcome::finished : Outcome::idle;

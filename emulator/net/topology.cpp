@@ -22,8 +22,11 @@
 #include <system_error>
 #include <utility>
 #include <variant>
+#include <vector>
 
 #include <fmt/format.h>
+
+#include "emulator/t800/cost_table.hpp"
 
 namespace t800emu::net {
 
@@ -65,7 +68,25 @@ constexpr std::array<std::string_view, 15> keywords = {
     "PAR", "FOR", "PROGRAM", "PLACE", "ON", "PRIORITY", "PARAM"};
 constexpr std::array<std::string_view, 7> statement_keywords = {
     "VAL", "NODE", "CONNECT", "PAR", "PROGRAM", "PLACE", "PARAM"};
-constexpr std::array<std::string_view, 6> node_speeds = {"17.5", "20", "22.5", "25", "30", "35"};
+// The T800 facts the format accepts come from the one table the clock and links read too.
+std::string expected_list(auto values) {
+  std::string out;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == values.size() ? " or " : ", ") + fmt::format("{}", values[i]);
+  }
+  return out;
+}
+bool is_speed_grade(std::string_view mhz) {
+  for (const auto& g : t800::facts::speed_grades) {
+    if (g.mhz == mhz) return true;
+  }
+  return false;
+}
+std::vector<std::string_view> speed_grade_names() {
+  std::vector<std::string_view> out;
+  for (const auto& g : t800::facts::speed_grades) out.push_back(g.mhz);
+  return out;
+}
 
 template <std::size_t N>
 bool contains(const std::array<std::string_view, N>& words, std::string_view word) {
@@ -498,9 +519,9 @@ class StatementParser {
         if (speed.kind != TokenKind::integer && speed.kind != TokenKind::decimal) {
           fail(speed, fmt::format("expected the processor speed in MHz after SPEED, found {}", describe(speed)));
         }
-        if (!contains(node_speeds, speed.text)) {
-          fail(speed, fmt::format("processor speed {} MHz is not supported (expected 17.5, 20, 22.5, 25, 30 or 35)",
-                                  speed.text));
+        if (!is_speed_grade(speed.text)) {
+          fail(speed, fmt::format("processor speed {} MHz is not supported (expected {})", speed.text,
+                                  expected_list(speed_grade_names())));
         }
         node.speed = speed.text;
       } else if (word && attribute.text == "MEMORY") {
@@ -871,8 +892,8 @@ class Expander {
     std::int64_t wait = 0;
     if (node.wait) {
       wait = eval(*node.wait, s.line);
-      if (wait < 0 || wait > 15) {
-        fail(s.line, node.wait->column, fmt::format("WAIT {} is out of range (expected 0..15)", wait));
+      if (wait < 0 || wait > t800::facts::max_wait_states) {
+        fail(s.line, node.wait->column, fmt::format("WAIT {} is out of range (expected 0..{})", wait, t800::facts::max_wait_states));
       }
     }
     if (static_cast<std::size_t>(count) > limits::max_nodes - topology_.nodes.size()) {
@@ -898,12 +919,13 @@ class Expander {
   void execute(const Statement& s, const ConnectStmt& connect) {
     const End from = resolve(connect.from, s.line);
     const End to = resolve(connect.to, s.line);
-    std::int64_t speed = 10;  // the datasheet's standard link speed
+    std::int64_t speed = t800::facts::default_link_mbit_per_s;
     if (connect.speed) {
       speed = eval(*connect.speed, s.line);
-      if (speed != 5 && speed != 10 && speed != 20) {
+      const auto& speeds = t800::facts::link_speeds_mbit_per_s;
+      if (std::find(speeds.begin(), speeds.end(), speed) == speeds.end()) {
         fail(s.line, connect.speed->column,
-             fmt::format("link speed {} Mbit/s is not supported (expected 5, 10 or 20)", speed));
+             fmt::format("link speed {} Mbit/s is not supported (expected {})", speed, expected_list(speeds)));
       }
     }
     check_free(from, connect.from, s.line);

@@ -194,6 +194,16 @@ inline constexpr std::int64_t link_ack_bits = 2;              // §6 [DZ-links]
 inline constexpr std::int64_t link_ack_delay_half_bits = 11;    // 5.5 bit times after the start bit
 inline constexpr std::int64_t link_ack_to_data_half_bits = 12;  // 6 bit times from an ack's start
 inline constexpr std::array<int, 3> link_speeds_mbit_per_s = {5, 10, 20};  // §6 [DZ-links] (T805 §8)
+inline constexpr int default_link_mbit_per_s = 10;  // §6: the standard speed, LinkSpecial low
+// §0 [T400DS-p8]: the speed grades, each k x 2.5 MHz from the 5 MHz ClockIn (the PLL).
+struct SpeedGrade {
+  std::string_view mhz;
+  unsigned k;
+};
+inline constexpr std::array<SpeedGrade, 6> speed_grades = {{
+    {"17.5", 7}, {"20", 8}, {"22.5", 9}, {"25", 10}, {"30", 12}, {"35", 14},
+}};
+inline constexpr int max_wait_states = 15;  // §3: MemWait 0..15 extra cycles [T805DS-feat]
 }  // namespace facts
 
 inline constexpr std::array<Fact, 14> kFacts = {{

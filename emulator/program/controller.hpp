@@ -48,6 +48,7 @@ struct ControllerShape {
   std::vector<std::size_t> outputs;  // the output message, in order
   std::vector<std::pair<std::size_t, std::size_t>> history;  // (this period's, next period's copy)
   std::string outputs_name = "torques";
+  std::string output_name = "torque";  // one of them
   std::string output_unit = "N m";
   // A published measurement per level and in all, for the report's comparison column.
   std::vector<double> reference_level_us;

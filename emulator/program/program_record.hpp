@@ -60,6 +60,7 @@ struct ProgramRecord {
   // The outputs of each period ("torques": tau1, tau2 in N m), the last period's values and a
   // hash of every one's bits (FNV-1a).
   std::string outputs_name = "outputs";
+  std::string output_name = "output";  // one of them: "torque hash", "sample->torque"
   std::vector<std::string> output_names;
   std::string output_unit;
   std::vector<double> last_outputs;

@@ -34,13 +34,13 @@ std::string format_text(const RunSummary& s) {
     for (const auto& l : s.levels) {
       std::string row = fmt::format("{:<7} {:>10.3f} us   {:>3}..{:<3}  {:>8.3f} us  {:>6}   {}", l.level, l.timer_us_mean,
                                     l.ticks_min, l.ticks_max, l.exact_us_mean,
-                                    l.paper_us ? fmt::format("{:.0f} us", *l.paper_us) : "", diff_text(l.timer_us_mean, l.paper_us));
+                                    l.reference_us ? fmt::format("{:.0f} us", *l.reference_us) : "", diff_text(l.timer_us_mean, l.reference_us));
       if (mixed) row += fmt::format("  (read with {})", l.timer);
       line(row);
     }
     line(fmt::format("{:<7} {:>10.3f} us   {:>8}  {:>8.3f} us  {:>6}   {}", "total", s.total_timer_us, "",
-                     s.total_exact_us, s.paper_total_us ? fmt::format("{:.0f} us", *s.paper_total_us) : "",
-                     diff_text(s.total_timer_us, s.paper_total_us)));
+                     s.total_exact_us, s.reference_total_us ? fmt::format("{:.0f} us", *s.reference_total_us) : "",
+                     diff_text(s.total_timer_us, s.reference_total_us)));
     line("");
   }
   if (s.periodic) {
@@ -92,13 +92,13 @@ std::string format_json(const RunSummary& s) {
     o["ticks_min"] = l.ticks_min;
     o["ticks_max"] = l.ticks_max;
     o["exact_us"] = l.exact_us_mean;
-    o[s.reference_name + "_us"] = l.paper_us ? nlohmann::ordered_json(*l.paper_us) : nlohmann::ordered_json(nullptr);
+    o[s.reference_name + "_us"] = l.reference_us ? nlohmann::ordered_json(*l.reference_us) : nlohmann::ordered_json(nullptr);
     if (s.level_timer == "mixed") o["timer"] = l.timer;
     levels.push_back(o);
   }
   j["total_us"] = s.total_timer_us;
   j["total_exact_us"] = s.total_exact_us;
-  j[s.reference_name + "_total_us"] = s.paper_total_us ? nlohmann::ordered_json(*s.paper_total_us) : nlohmann::ordered_json(nullptr);
+  j[s.reference_name + "_total_us"] = s.reference_total_us ? nlohmann::ordered_json(*s.reference_total_us) : nlohmann::ordered_json(nullptr);
   j["latency_us"] = s.latency_worst_us;
   j["latency_mean_us"] = s.latency_mean_us;
   j["throughput_per_s"] = s.throughput_per_s;

@@ -15,7 +15,7 @@ struct LevelSummary {
   double timer_us_mean = 0;   // timer ticks between the reads around the level, mean, in us
   std::uint32_t ticks_min = 0, ticks_max = 0;
   double exact_us_mean = 0;   // the emulated time between the two reads, exactly
-  std::optional<double> paper_us;  // the reference measurement (RunSummary::reference_name)
+  std::optional<double> reference_us;  // the reference measurement (RunSummary::reference_name)
   std::string timer;          // "timer 0" or "timer 1": the timer this level was read with
 };
 
@@ -58,7 +58,7 @@ struct RunSummary {
   std::string reference_name = "paper";  // whose measurements the comparison column holds
   std::vector<LevelSummary> levels;
   double total_timer_us = 0, total_exact_us = 0;
-  std::optional<double> paper_total_us;
+  std::optional<double> reference_total_us;
   double latency_worst_us = 0, latency_mean_us = 0;
   double throughput_per_s = 0;  // periods per second the network could sustain
   std::uint64_t deadline_misses = 0;
@@ -70,7 +70,7 @@ struct RunSummary {
   double emulated_s = 0;
   // The last period's outputs ("torques" tau1, tau2 in N m) and a hash of every period's.
   std::string outputs_name = "torques";
-  std::string hash_name = "torque";  // "torque hash", JSON torque_hash
+  std::string hash_name = "torque";  // one output, singular: "torque hash", JSON torque_hash, "sample->torque"
   std::vector<std::string> output_names;
   std::string output_unit;
   std::vector<double> last_outputs;

@@ -121,12 +121,12 @@ report::RunSummary summarise(const net::Topology& topology, const Resolved& s, n
     ls.ticks_min = l.samples > 0 ? l.ticks_min : 0;
     ls.ticks_max = l.ticks_max;
     ls.exact_us_mean = l.exact_sum.as_us() / n;
-    ls.paper_us = l.reference_us;
+    ls.reference_us = l.reference_us;
     r.total_timer_us += ls.timer_us_mean;
     r.total_exact_us += ls.exact_us_mean;
     r.levels.push_back(ls);
   }
-  r.paper_total_us = record.reference_total_us;
+  r.reference_total_us = record.reference_total_us;
   r.latency_worst_us = record.latency_worst.as_us();
   r.latency_mean_us = record.latency_sum.as_us() / n;
   r.throughput_per_s = record.cycle_worst.ps() > 0 ? 1.0 / record.cycle_worst.as_s() : 0;
@@ -161,7 +161,7 @@ report::RunSummary summarise(const net::Topology& topology, const Resolved& s, n
   }
   r.communication_share = link_busy + cpu_busy > 0 ? link_busy / (link_busy + cpu_busy) : 0;
   r.outputs_name = record.outputs_name;
-  r.hash_name = record.outputs_name == "torques" ? "torque" : record.outputs_name;
+  r.hash_name = record.output_name;
   r.output_names = record.output_names;
   r.output_unit = record.output_unit;
   r.last_outputs = record.last_outputs;

@@ -71,6 +71,7 @@ void describe_record(const program::ControllerShape& shape, std::size_t levels, 
   for (std::size_t i = 0; i < levels && i < shape.reference_level_us.size(); ++i) record.levels[i].reference_us = shape.reference_level_us[i];
   record.reference_total_us = shape.reference_total_us;
   record.outputs_name = shape.outputs_name;
+  record.output_name = shape.output_name;
   record.output_unit = shape.output_unit;
   record.output_names.clear();
   for (std::size_t v : shape.outputs) record.output_names.push_back(shape.variables[v]);

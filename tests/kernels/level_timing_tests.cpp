@@ -48,8 +48,8 @@ TEST_CASE("single.top: each level within max(15%, 1 tick) of the paper", "[kerne
     INFO("level " << l.level << ": emulated " << l.timer_us_mean << " us (timer 0 mean; exact " << l.exact_us_mean
                   << " us), paper " << paper << " us, allowed +-" << level_allowance_us(paper) << " us");
     CHECK(l.level == static_cast<int>(i) + 1);
-    REQUIRE(l.paper_us.has_value());
-    CHECK(*l.paper_us == paper);
+    REQUIRE(l.reference_us.has_value());
+    CHECK(*l.reference_us == paper);
     CHECK(std::abs(l.timer_us_mean - paper) <= level_allowance_us(paper));
   }
 }
@@ -62,8 +62,8 @@ TEST_CASE("single.top: the run is the paper's set-up and meets its deadline", "[
   CHECK(s.deadline_misses == 0);
   REQUIRE(s.processors.size() == 1);
   CHECK(s.processors[0].type == "T800-20");
-  REQUIRE(s.paper_total_us.has_value());
-  CHECK(*s.paper_total_us == kernels::paper::total_us);
+  REQUIRE(s.reference_total_us.has_value());
+  CHECK(*s.reference_total_us == kernels::paper::total_us);
 }
 
 TEST_CASE("single.top: two runs give byte-identical text and JSON reports", "[kernels][determinism]") {

@@ -26,7 +26,6 @@
 
 #include "emulator/net/network.hpp"
 #include "emulator/net/topology.hpp"
-#include "occam_kernels/programs/programs.hpp"
 #include "emulator/session/scenario.hpp"
 #include "occam_kernels/programs/shipped.hpp"
 #include "tools/app/default_topology.hpp"

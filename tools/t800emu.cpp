@@ -1,4 +1,4 @@
-// t800emu: the command line. Argument parsing only; the work is in tools/app and the library.
+// t800emu: the command line. Argument parsing only; the work is in the library (emulator/session).
 // Exit codes (README.md, docs/reliability.md): 0 success, 1 emulation error (deadlock, a
 // process failed, time bound reached), 2 usage or input error, 3 internal error (a bug).
 #include <charconv>
@@ -35,7 +35,7 @@ namespace {
 
 constexpr int kOk = 0, kEmulationError = 1, kUsageError = 2, kInternalError = 3;
 
-// --max-time bounds, the same as the topology's PARAM max.time.s (tools/app/run.cpp).
+// --max-time bounds, the same as PARAM max.time.s (session_parameters, emulator/session/session.cpp).
 constexpr double kMinMaxTimeS = 1e-6, kMaxMaxTimeS = 1e5;
 
 const char* kUsage = R"(usage: t800emu [run] [TOPOLOGY] [options]

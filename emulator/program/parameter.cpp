@@ -15,6 +15,15 @@ using net::TopologyError;
 
 // A count is read as signed, so that a negative one is reported as out of range, not as not a
 // number; a number must be finite.
+// A setting as its user wrote it, for messages: a topology's PARAM line or --param on the
+// command line.
+std::string written(const ParameterSetting& s) {
+  return s.where.file == "command line" ? fmt::format("--param {}={}", s.name, s.value) : fmt::format("PARAM {} = {}", s.name, s.value);
+}
+std::string named(const ParameterSetting& s) {
+  return s.where.file == "command line" ? fmt::format("--param {}", s.name) : fmt::format("PARAM {}", s.name);
+}
+
 void parse_into(const ParameterSpec& spec, const ParameterSetting& s, double& number, std::string& text) {
   const char* end = s.value.data() + s.value.size();
   switch (spec.kind) {
@@ -22,10 +31,10 @@ void parse_into(const ParameterSpec& spec, const ParameterSetting& s, double& nu
       double v = 0;
       auto [ptr, ec] = std::from_chars(s.value.data(), end, v);
       if (ec != std::errc{} || ptr != end || !std::isfinite(v)) {
-        throw TopologyError(s.where, fmt::format("PARAM {}: '{}' is not a number", s.name, s.value));
+        throw TopologyError(s.where, fmt::format("{}: '{}' is not a number", named(s), s.value));
       }
       if (v < spec.minimum || v > spec.maximum) {
-        throw TopologyError(s.where, fmt::format("PARAM {} = {} is out of range (expected {})", s.name, s.value, spec.range_text()));
+        throw TopologyError(s.where, fmt::format("{} is out of range (expected {})", written(s), spec.range_text()));
       }
       number = v;
       break;
@@ -34,10 +43,10 @@ void parse_into(const ParameterSpec& spec, const ParameterSetting& s, double& nu
       std::int64_t v = 0;
       auto [ptr, ec] = std::from_chars(s.value.data(), end, v);
       if (ec != std::errc{} || ptr != end) {
-        throw TopologyError(s.where, fmt::format("PARAM {}: '{}' is not a whole number", s.name, s.value));
+        throw TopologyError(s.where, fmt::format("{}: '{}' is not a whole number", named(s), s.value));
       }
       if (static_cast<double>(v) < spec.minimum || static_cast<double>(v) > spec.maximum) {
-        throw TopologyError(s.where, fmt::format("PARAM {} = {} is out of range (expected {})", s.name, s.value, spec.range_text()));
+        throw TopologyError(s.where, fmt::format("{} is out of range (expected {})", written(s), spec.range_text()));
       }
       number = static_cast<double>(v);
       break;
@@ -107,7 +116,9 @@ ParameterValues ParameterValues::resolve(const std::vector<ParameterSpec>& specs
   }
   for (const auto& s : settings) {
     const auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParameterSpec& p) { return p.name == s.name; });
-    if (spec == specs.end()) throw TopologyError(s.name_where, fmt::format("unknown PARAM '{}'", s.name));
+    if (spec == specs.end()) {
+      throw TopologyError(s.name_where, fmt::format("unknown {} '{}'", s.where.file == "command line" ? "parameter" : "PARAM", s.name));
+    }
     Value& v = out.values_[s.name];
     parse_into(*spec, s, v.number, v.text);
     v.set = true;

@@ -72,8 +72,8 @@ Resolved resolve(const Registry& registry, const Scenario& scenario) {
       const net::SourceLocation* at = r.values.set_at("periods");
       const bool command_line = at == nullptr || at->file == "command line";
       throw TopologyError(at ? *at : net::SourceLocation{"command line"},
-                          fmt::format("{} = {} of {:.0f} us is more emulated time than the limit of {:.0f} s",
-                                      command_line ? "--periods" : "PARAM periods", r.periods, r.period_s * 1e6, std::floor(limit_s)));
+                          fmt::format("{} {} of {:.0f} us is more emulated time than the limit of {:.0f} s",
+                                      command_line ? "--periods" : "PARAM periods =", r.periods, r.period_s * 1e6, std::floor(limit_s)));
     }
   }
   // Twice the periods asked for, or the user's bound; a program without periods runs until it
@@ -188,15 +188,15 @@ std::vector<ParameterSpec> session_parameters(bool periodic) {
 
 struct Session::State {
   Resolved s;
-  const Scenario& scenario;
+  const Scenario scenario;  // a copy: a Session may outlive the Scenario it was made from
   // Declared before the network so that they outlive it: ~Network destroys the unfinished
   // coroutine frames first, and those may refer to the program's channels and the record.
   program::ProgramRecord record;
   std::unique_ptr<ProgramInstance> instance;
   net::Network network;
   sim::Time bound;
-  State(const Registry& registry, const Scenario& sc) : s(resolve(registry, sc)), scenario(sc), network(sc.topology) {
-    const ProgramContext context{sc.topology, network, s.values, record, s.controller, s.periods, s.period_s};
+  State(const Registry& registry, const Scenario& sc) : s(resolve(registry, sc)), scenario(sc), network(scenario.topology) {
+    const ProgramContext context{scenario.topology, network, s.values, record, s.controller, s.periods, s.period_s};
     instance = s.program->build(context);
     if (sc.detailed_links) {
       for (const auto& conn : network.connections()) conn.link->set_detailed(true);

@@ -54,12 +54,14 @@ sim::Task controller_process(occam::Process& p, Setup s, ValueChannel<F>& sensor
     for (std::size_t i = 0; i < shape.outputs.size(); ++i) out[i] = c->value(shape.outputs[i]);
     co_await actuators.out(p, out);  // actuators ! tau1; tau2
     c->shift_history();
-    loop.end_iteration();
+    const bool more = loop.end_iteration();
     const sim::Duration latency = p.now() - sampled;
     // The loop's own instructions end this period's work (tin spends them anyway, at once).
     co_await p.spend();
     record.add_levels(t, at, timer.tick_ns);
-    record.add_latency(latency, p.now() - sampled);
+    // The throughput is bound by the periods that another follows (the last one's loop exit
+    // starts nothing), unless there is only one.
+    record.add_latency(latency, more || s.periods == 1 ? p.now() - sampled : sim::Duration{});
     record.add_outputs<F>(std::span<const F>(out.data(), shape.outputs.size()));
   }
 }

@@ -1,4 +1,4 @@
-// The classic deadlocks (issue 4), built as programs a topology runs, reported by run_topology
+// The classic deadlocks (issue 4), built as programs a topology runs, reported by session::run
 // as the command line reports them (EmulationError: exit code 1, tests/cli time_bound): the
 // simulated time, and every blocked process with its processor and what it waits for.
 #include <catch2/catch.hpp>

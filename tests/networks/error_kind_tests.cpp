@@ -1,6 +1,6 @@
-// Whose fault a failure is decides how the command line ends (tests/cli): a broken invariant of
-// the emulator itself leaves run_topology as a std::logic_error, which t800emu reports as an
-// internal error (exit 3); an emulated program that breaks an occam rule (two processes
+// Whose fault a failure is decides how the command line ends: a broken invariant of the
+// emulator itself leaves session::run as a std::logic_error, which t800emu's last catch reports
+// as an internal error (exit 3; no input reaches one from the command line); an emulated program that breaks an occam rule (two processes
 // outputting to one channel) is an EmulationError (exit 1), as a deadlock is.
 #include <catch2/catch.hpp>
 

@@ -57,15 +57,7 @@ void charge_copy(t800::Workspace& ws, std::uint16_t from, std::uint16_t to) {
 }  // namespace
 
 // What the master and the workers share: the controller and its levels.
-struct FarmSetup {
-  const program::Controller* controller;
-  const program::ParameterValues* values;
-  const program::ControllerShape* shape;
-  const std::vector<std::vector<std::size_t>>* levels;
-  t800::MemoryConfig memory;
-  std::uint64_t periods;
-  double period_s;
-};
+using FarmSetup = MappingSetup;
 
 // The master's variables: the controller's (the values of every level live here), then its
 // own bookkeeping (loop counters, busy/ready/sent flags, the header and operand buffer).

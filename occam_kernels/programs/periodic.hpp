@@ -36,6 +36,19 @@ struct PeriodTimer {
   static PeriodTimer for_process(const occam::Process& p, double period_s, program::ProgramRecord& record);
 };
 
+// What a mapping's processes share for the run: the controller, its parameter values, its shape
+// and levels (owned by the program instance), the memory of the process's processor, and the
+// periods.
+struct MappingSetup {
+  const program::Controller* controller;
+  const program::ParameterValues* values;
+  const program::ControllerShape* shape;
+  const std::vector<std::vector<std::size_t>>* levels;
+  t800::MemoryConfig memory;
+  std::uint64_t periods;
+  double period_s;
+};
+
 // The controller's operations by level (1-based levels, index 0 = level 1), in program order.
 std::vector<std::vector<std::size_t>> operations_by_level(const program::ControllerShape& shape);
 

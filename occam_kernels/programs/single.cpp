@@ -11,15 +11,7 @@ namespace t800emu::kernels {
 
 namespace {
 
-struct Setup {
-  const program::Controller* controller;
-  const program::ParameterValues* values;
-  const program::ControllerShape* shape;
-  const std::vector<std::vector<std::size_t>>* levels;
-  t800::MemoryConfig memory;
-  std::uint64_t periods;
-  double period_s;
-};
+using Setup = MappingSetup;
 
 template <class F>
 sim::Task controller_process(occam::Process& p, Setup s, ValueChannel<F>& sensors, ValueChannel<F>& actuators,

@@ -141,6 +141,27 @@ void Link::record(Side from, PacketEvent::Kind kind, std::uint32_t byte, std::ui
   trace_.insert(at, e);
 }
 
+// A packet that has just ended (at end; its length follows from its kind).
+void Link::report(Side from, occam::LinkPacket::Kind kind, std::uint32_t byte, std::uint64_t message,
+                  sim::Time end) const {
+  const sim::Duration length = kind == occam::LinkPacket::Kind::data ? data_time_ : ack_time_;
+  probe_->packet(name_, occam::LinkPacket{kind, static_cast<std::uint8_t>(index(from)), byte, message, end - length, end});
+}
+
+// The packets of the run's bytes before byte first + k, which skip_to completes in closed form,
+// by their ends: each byte's ack ends before its data packet does, which ends no later than
+// the next byte's ack (static_asserts above).
+void Link::report_run(std::uint32_t k) const {
+  const std::uint64_t message = senders_[index(run_.from)].message;
+  const auto from = static_cast<std::uint8_t>(index(run_.from));
+  for (std::uint32_t j = 0; j < k; ++j) {
+    const sim::Time ds = run_.start + run_.step * j;
+    const sim::Time as = ds + ack_delay_;
+    probe_->packet(name_, occam::LinkPacket{occam::LinkPacket::Kind::ack, from, run_.first + j, message, as, as + ack_time_});
+    probe_->packet(name_, occam::LinkPacket{occam::LinkPacket::Kind::data, from, run_.first + j, message, ds, ds + data_time_});
+  }
+}
+
 // --- the fast path: runs of undisturbed bytes --------------------------------------------------
 
 void Link::schedule(sim::Time t, sim::Kernel::Callback fn, std::uint64_t arg, sim::Guard g, bool late) {
@@ -256,6 +277,7 @@ void Link::skip_to(std::uint32_t k) {
   Receiver& r = receivers_[i];
   const sim::Time ds = run_.start + run_.step * k;
   if (tracing_) run_edges(trace_, ds);
+  if (probe_ != nullptr) [[unlikely]] report_run(k);
   const std::uint32_t byte = run_.first + k;
   std::memcpy(r.dst + r.got, s.src + run_.first, k);
   r.got += k;
@@ -554,6 +576,7 @@ void Link::on_data_end(void* self, std::uint64_t from) {
   w.busy_time += l.data_time_;
   ++w.bytes;
   l.record(side(from), PacketEvent::Kind::data_end, r.byte, r.message);
+  if (l.probe_ != nullptr) [[unlikely]] l.report(side(from), occam::LinkPacket::Kind::data, r.byte, r.message, l.now());
   l.kick(side(from));
   if (r.acknowledged) {
     occam::Process* p = r.process;
@@ -576,6 +599,9 @@ void Link::on_ack_end(void* self, std::uint64_t from) {
   w.busy = false;
   w.busy_time += l.ack_time_;
   l.record(side(from), PacketEvent::Kind::ack_end, w.ack_byte, w.ack_message);
+  if (l.probe_ != nullptr) [[unlikely]] {
+    l.report(side(from), occam::LinkPacket::Kind::ack, w.ack_byte, w.ack_message, l.now());
+  }
   l.kick(other(side(from)));
   if (s.next < s.length) {
     l.post_data(side(from));

@@ -50,6 +50,7 @@
 #include <vector>
 
 #include "emulator/occam/channel.hpp"
+#include "emulator/occam/probe.hpp"
 #include "emulator/occam/process.hpp"
 #include "emulator/sim/kernel.hpp"
 #include "emulator/sim/task.hpp"
@@ -120,6 +121,14 @@ class Link {
   bool detailed() const { return detailed_; }
   // Kernel events this link has scheduled so far (for measuring the fast path).
   std::uint64_t kernel_events() const { return kernel_events_; }
+
+  // Reports every packet to `probe` (occam/probe.hpp; nullptr, the default: off) as the link
+  // commits it: at its end in the detailed model; a run's packets in closed form when the run
+  // is brought up to date (its end, or the other side starting an output or input), so those
+  // come later than they happened but, for each link, in time order. trace() alone does not
+  // commit: a run cut short by run(limit) reports its packets at the next commit
+  // (set_detailed(detailed()) is one).
+  void set_probe(occam::Probe* probe) { probe_ = probe; }
 
  private:
   // The occam::Transport of one direction.
@@ -224,6 +233,11 @@ class Link {
   void start_data(Side from);
   void start_ack(Side wire);
   void record(Side from, PacketEvent::Kind kind, std::uint32_t byte, std::uint64_t message);
+  // The probe's reports: out of line and cold, so that with the probe off each place that
+  // reports costs a test of probe_ and nothing else.
+  [[gnu::cold, gnu::noinline]] void report(Side from, occam::LinkPacket::Kind kind, std::uint32_t byte,
+                                           std::uint64_t message, sim::Time end) const;
+  [[gnu::cold, gnu::noinline]] void report_run(std::uint32_t k) const;  // the run's bytes before first + k
 
   sim::Time now() const { return replaying_ ? replay_now_ : kernel_.now(); }
   void schedule(sim::Time t, sim::Kernel::Callback fn, std::uint64_t arg, sim::Guard g = {}, bool late = false);
@@ -262,6 +276,7 @@ class Link {
   sim::Time replay_now_;
   std::uint64_t kernel_events_ = 0;
 
+  occam::Probe* probe_ = nullptr;
   bool tracing_ = false;
   std::vector<PacketEvent> trace_;
   mutable std::vector<PacketEvent> trace_view_;  // trace_ plus a run's edges, for trace()

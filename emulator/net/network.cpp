@@ -42,6 +42,12 @@ bool Network::join(occam::ChannelBase& c, const std::string& from, const std::st
   return false;
 }
 
+void Network::set_probe(occam::Probe* probe) {
+  environment_.set_probe(probe);
+  for (auto& cpu : processors_) cpu->set_probe(probe);
+  for (auto& conn : connections_) conn.link->set_probe(probe);
+}
+
 t800::Processor* Network::processor(std::string_view name) {
   for (auto& p : processors_) {
     if (p->name() == name) return p.get();

@@ -44,6 +44,11 @@ class Network {
   // Every live process that is not running or ready, with what it waits for.
   std::string blocked_processes() const;
 
+  // Hands `probe` (occam/probe.hpp) to every processor, link and the environment; nullptr,
+  // the default, turns it off. It only watches: the run's times and reports do not change.
+  // The probe must outlive the run (or be turned off first).
+  void set_probe(occam::Probe* probe);
+
  private:
   sim::Kernel kernel_;
   occam::Environment environment_;

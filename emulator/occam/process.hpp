@@ -51,10 +51,14 @@ enum class Operation {
 };
 
 class Process;
+class Probe;
 
 class Scheduler {
  public:
   virtual ~Scheduler() = default;
+  // The observer of this scheduler's processes (occam/probe.hpp), or nullptr: off, the default.
+  void set_probe(Probe* probe) { probe_ = probe; }
+  Probe* probe() const { return probe_; }
   virtual sim::Kernel& kernel() = 0;
   virtual const std::string& name() const = 0;
   // Spend p's pending cycles on the CPU, then resume h (p may be preempted or timesliced).
@@ -85,6 +89,9 @@ class Scheduler {
   // New processes started by PAR run here.
   virtual Process& create(std::string name, Priority pri) = 0;
   virtual void start(Process& p, sim::Task body) = 0;
+
+ protected:
+  Probe* probe_ = nullptr;
 };
 
 class Process {

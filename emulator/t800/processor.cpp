@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "emulator/occam/probe.hpp"
 #include "emulator/t800/cost_table.hpp"
 
 namespace t800emu::t800 {
@@ -57,9 +58,12 @@ void Processor::schedule_burst_end() {
   kernel_.call_at(end, &on_burst_end, this, 0, sim::Guard{&burst_epoch_, burst_epoch_});
 }
 
-void Processor::account_burst() {
-  busy_[index_of(current_->priority())] += kernel_.now() - burst_start_;
+// inline: on the event path of every burst; the probe's test must not keep it out of line.
+inline void Processor::account_burst() {
+  const sim::Time now = kernel_.now();
+  busy_[index_of(current_->priority())] += now - burst_start_;
   in_burst_ = false;
+  if (probe_ != nullptr) [[unlikely]] report_burst(*current_, burst_start_, now);
 }
 
 void Processor::on_burst_end(void* self, std::uint64_t) {
@@ -101,6 +105,7 @@ void Processor::interrupt_current() {
 void Processor::dispatch(Process& p, std::uint64_t latency_cycles, bool resumes_interrupted) {
   current_ = &p;
   p.set_wait_state({occam::WaitState::Kind::running, {}});
+  if (probe_ != nullptr) [[unlikely]] report_dispatch(p);
   if (p.priority() == Priority::low && !resumes_interrupted) {
     // The deadline is the second timeslice tick after the process took the CPU from the low
     // queue. An interrupted process that gets the CPU back keeps its deadline: the T800 counts
@@ -126,7 +131,18 @@ void Processor::dispatch_next() {
     Process* p = ready_[1].front();
     ready_[1].pop_front();
     dispatch(*p, 0);
+  } else if (probe_ != nullptr) [[unlikely]] {
+    report_idle();
   }
+}
+
+// --- the probe ------------------------------------------------------------------------------
+
+void Processor::report_dispatch(const Process& p) const { probe_->dispatch(name_, p, p.priority(), kernel_.now()); }
+void Processor::report_block(const Process& p) const { probe_->block(name_, p, p.priority(), kernel_.now()); }
+void Processor::report_idle() const { probe_->idle(name_, kernel_.now()); }
+void Processor::report_burst(const Process& p, sim::Time start, sim::Time end) const {
+  if (end > start) probe_->burst(name_, p, start, end);
 }
 
 // --- occam::Scheduler -------------------------------------------------------------------------
@@ -161,11 +177,13 @@ bool Processor::spend_now(Process& p) {
   p.take_pending();
   p.busy_cycles += cycles;
   busy_[index_of(p.priority())] += d;
+  if (probe_ != nullptr) [[unlikely]] report_burst(p, start, start + d);
   return true;
 }
 
 void Processor::block(Process& p, std::coroutine_handle<> h) {
   p.set_resume_point(h);
+  if (probe_ != nullptr) [[unlikely]] report_block(p);
   p.request_yield(false);
   current_ = nullptr;
   dispatch_next();

@@ -70,6 +70,12 @@ class Processor final : public occam::Scheduler {
   void schedule_burst_end();
   void interrupt_current();  // a high-priority process takes the CPU from a low-priority one
   void account_burst();
+  // The probe's reports: out of line and cold, so that with the probe off each place that
+  // reports costs a test of probe_ and nothing else (about one instruction: architecture.md).
+  [[gnu::cold, gnu::noinline]] void report_dispatch(const Process& p) const;
+  [[gnu::cold, gnu::noinline]] void report_block(const Process& p) const;
+  [[gnu::cold, gnu::noinline]] void report_burst(const Process& p, sim::Time start, sim::Time end) const;
+  [[gnu::cold, gnu::noinline]] void report_idle() const;
 
   sim::Kernel& kernel_;
   std::string name_;

@@ -3,9 +3,11 @@
 // the same observations at any instant and the same process wake-up times, to the picosecond.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "emulator/occam/alt.hpp"
+#include "emulator/occam/probe.hpp"
 #include "link_harness.hpp"
 
 using namespace t800emu;
@@ -110,6 +113,12 @@ struct Probe {
   }
 };
 
+// The packets a probe is given, per link name.
+struct PacketLog final : occam::Probe {
+  std::map<std::string, std::vector<occam::LinkPacket>> packets;
+  void packet(const std::string& link, const occam::LinkPacket& p) override { packets[link].push_back(p); }
+};
+
 struct Outcome {
   sim::Kernel::Outcome outcome{};
   Time end;
@@ -118,6 +127,7 @@ struct Outcome {
   std::vector<int> receiving;                    // index in logs of each receiver
   std::vector<Snapshot> snapshots;
   Snapshot final;
+  std::map<std::string, std::vector<occam::LinkPacket>> packets;  // as a probe was given them
   std::uint64_t link_events = 0, messages = 0, all_events = 0;
 };
 
@@ -152,6 +162,7 @@ Outcome run_scenario(std::uint64_t seed, bool detailed) {
   constexpr int kSpeeds[] = {5, 10, 20};
 
   sim::Kernel k;
+  PacketLog packet_log;
   std::vector<std::unique_ptr<Processor>> cpus;
   for (int i = 0; i < n; ++i) cpus.push_back(std::make_unique<Processor>(k, "P" + std::to_string(i), Clock::mhz20()));
   std::vector<std::unique_ptr<Link>> links;
@@ -159,6 +170,7 @@ Outcome run_scenario(std::uint64_t seed, bool detailed) {
   for (int i = 0; i + 1 < n; ++i) {
     links.push_back(std::make_unique<Link>(k, "L" + std::to_string(i), kSpeeds[speed(rng)], detailed));
     links.back()->enable_trace();
+    links.back()->set_probe(&packet_log);
     fwd.push_back(std::make_unique<Wire>("f" + std::to_string(i)));
     back.push_back(std::make_unique<Wire>("b" + std::to_string(i)));
     links.back()->connect(Side::a, *fwd.back());
@@ -267,7 +279,45 @@ Outcome run_scenario(std::uint64_t seed, bool detailed) {
     o.messages += l->messages(Side::a) + l->messages(Side::b);
   }
   o.all_events = k.events_processed();
+  o.packets = std::move(packet_log.packets);
   return o;
+}
+
+// The packets a link's trace shows, each end edge with its start, by (end, start, ...): the
+// order a probe's packets take once ties at one instant are broken the same way.
+std::vector<occam::LinkPacket> packets_in(const std::vector<PacketEvent>& trace) {
+  std::map<std::tuple<bool, Side, std::uint64_t, std::uint32_t>, Time> starts;
+  for (const auto& e : trace) {
+    if (e.kind == Kind::data_start || e.kind == Kind::ack_start) starts[{e.is_data(), e.from, e.message, e.byte}] = e.at;
+  }
+  std::vector<occam::LinkPacket> out;
+  for (const auto& e : trace) {
+    if (e.kind != Kind::data_end && e.kind != Kind::ack_end) continue;
+    const Time start = starts.at({e.is_data(), e.from, e.message, e.byte});
+    out.push_back({e.is_data() ? occam::LinkPacket::Kind::data : occam::LinkPacket::Kind::ack,
+                   static_cast<std::uint8_t>(e.from == Side::a ? 0 : 1), e.byte, e.message, start, e.at});
+  }
+  return out;
+}
+
+std::vector<occam::LinkPacket> in_canonical_order(std::vector<occam::LinkPacket> v) {
+  std::sort(v.begin(), v.end(), [](const occam::LinkPacket& x, const occam::LinkPacket& y) {
+    return std::tie(x.end, x.start, x.kind, x.from, x.message, x.byte) < std::tie(y.end, y.start, y.kind, y.from, y.message, y.byte);
+  });
+  return v;
+}
+
+// A probe's packets for each link: in time order of their ends, and exactly the trace's.
+void check_probe_packets(const Outcome& o) {
+  for (std::size_t i = 0; i < o.final.traces.size(); ++i) {
+    CAPTURE(i);
+    const std::string name = "L" + std::to_string(i);
+    const auto it = o.packets.find(name);
+    const std::vector<occam::LinkPacket> seen = it == o.packets.end() ? std::vector<occam::LinkPacket>{} : it->second;
+    CHECK(std::is_sorted(seen.begin(), seen.end(),
+                         [](const occam::LinkPacket& x, const occam::LinkPacket& y) { return x.end < y.end; }));
+    CHECK(in_canonical_order(seen) == in_canonical_order(packets_in(o.final.traces[i])));
+  }
 }
 
 }  // namespace
@@ -303,6 +353,9 @@ TEST_CASE("the fast path gives the detailed model's packet events, observations 
       CHECK(f.snapshots[i] == d.snapshots[i]);
     }
     CHECK(f.final == d.final);
+    // A probe on the links is given the same packets in both modes, those of the trace.
+    check_probe_packets(d);
+    check_probe_packets(f);
     detailed_events += d.link_events;
     fast_events += f.link_events;
     messages += d.messages;

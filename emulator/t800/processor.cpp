@@ -183,9 +183,9 @@ bool Processor::spend_now(Process& p) {
 
 void Processor::block(Process& p, std::coroutine_handle<> h) {
   p.set_resume_point(h);
-  if (probe_ != nullptr) [[unlikely]] report_block(p);
   p.request_yield(false);
   current_ = nullptr;
+  if (probe_ != nullptr) [[unlikely]] report_block(p);
   dispatch_next();
 }
 

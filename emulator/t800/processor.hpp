@@ -71,7 +71,7 @@ class Processor final : public occam::Scheduler {
   void interrupt_current();  // a high-priority process takes the CPU from a low-priority one
   void account_burst();
   // The probe's reports: out of line and cold, so that with the probe off each place that
-  // reports costs a test of probe_ and nothing else (about one instruction: architecture.md).
+  // reports costs a test of probe_ and little else (architecture.md, "Probes").
   [[gnu::cold, gnu::noinline]] void report_dispatch(const Process& p) const;
   [[gnu::cold, gnu::noinline]] void report_block(const Process& p) const;
   [[gnu::cold, gnu::noinline]] void report_burst(const Process& p, sim::Time start, sim::Time end) const;

@@ -10,6 +10,7 @@
 
 #include "emulator/net/network.hpp"
 #include "emulator/net/topology.hpp"
+#include "emulator/occam/probe.hpp"
 #include "emulator/program/parameter.hpp"
 #include "emulator/program/precedence_graph.hpp"
 #include "emulator/report/run_summary.hpp"
@@ -33,6 +34,9 @@ struct Scenario {
   // slower; for checking the fast path on whole networks.
   bool detailed_links = false;
   HostCounters* counters = nullptr;  // filled in at the end of a run, if given
+  // An observer of the run (processors, links, the program's marks); off when null. It only
+  // watches: the report is the same with or without.
+  occam::Probe* probe = nullptr;
 };
 
 // The emulated program failed: deadlock, a process threw, the time bound was reached.

@@ -196,6 +196,7 @@ struct Session::State {
   net::Network network;
   sim::Time bound;
   State(const Registry& registry, const Scenario& sc) : s(resolve(registry, sc)), scenario(sc), network(scenario.topology) {
+    if (scenario.probe != nullptr) network.set_probe(scenario.probe);  // before any process exists
     const ProgramContext context{scenario.topology, network, s.values, record, s.controller, s.periods, s.period_s};
     instance = s.program->build(context);
     if (sc.detailed_links) {

@@ -198,6 +198,7 @@ sim::Task farm_master(occam::Process& p, FarmSetup s, FarmRoutes routes, std::ve
   const std::size_t levels = s.levels->size();
   std::vector<std::uint32_t> t(levels + 1);
   std::vector<sim::Time> at(levels + 1);
+  const std::vector<std::string> marks = mark_labels(levels);
   std::uint32_t next = 0;
   co_await occam::Timer::read(p, next);
   Values<F> sample{}, out{};
@@ -206,6 +207,7 @@ sim::Task farm_master(occam::Process& p, FarmSetup s, FarmRoutes routes, std::ve
     next += timer.ticks;
     co_await occam::Timer::wait_after(p, next);
     const sim::Time sampled = p.now();
+    occam::mark(p, marks[0]);
     co_await sensors.in(p, sample);
     for (std::size_t i = 0; i < shape.sample.size(); ++i) m.c->preset(shape.sample[i], sample[i]);
     if (k == 0) {
@@ -213,10 +215,12 @@ sim::Task farm_master(occam::Process& p, FarmSetup s, FarmRoutes routes, std::ve
     }
     co_await occam::Timer::read(p, t[0]);
     at[0] = p.now();
+    occam::mark(p, marks[1]);
     for (std::size_t level = 0; level < levels; ++level) {
       co_await run_level(p, m, (*s.levels)[level]);
       co_await occam::Timer::read(p, t[level + 1]);
       at[level + 1] = p.now();
+      occam::mark(p, marks[level + 2]);
     }
     for (std::size_t i = 0; i < shape.outputs.size(); ++i) out[i] = m.c->value(shape.outputs[i]);
     co_await actuators.out(p, out);

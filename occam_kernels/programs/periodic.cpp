@@ -37,6 +37,13 @@ PeriodTimer PeriodTimer::for_process(const occam::Process& p, double period_s, p
   return t;
 }
 
+std::vector<std::string> mark_labels(std::size_t levels) {
+  std::vector<std::string> out{"sample"};
+  for (std::size_t l = 1; l <= levels; ++l) out.push_back(fmt::format("level {}", l));
+  out.push_back("levels end");
+  return out;
+}
+
 std::vector<std::vector<std::size_t>> operations_by_level(const program::ControllerShape& shape) {
   const auto graph = program::precedence_graph(shape);
   std::vector<std::vector<std::size_t>> out;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "emulator/occam/channel.hpp"
+#include "emulator/occam/probe.hpp"
 #include "emulator/program/controller.hpp"
 #include "emulator/program/program_record.hpp"
 #include "emulator/session/program.hpp"
@@ -48,6 +49,11 @@ struct MappingSetup {
   std::uint64_t periods;
   double period_s;
 };
+
+// The probe marks a mapping sets (occam::mark): "sample" when a period's sample is taken,
+// "level N" when level N starts and "levels end" after the last; labels[0] is "sample",
+// labels[n] "level n", labels[levels + 1] "levels end".
+std::vector<std::string> mark_labels(std::size_t levels);
 
 // The controller's operations by level (1-based levels, index 0 = level 1), in program order.
 std::vector<std::vector<std::size_t>> operations_by_level(const program::ControllerShape& shape);

@@ -70,6 +70,7 @@ sim::Task stage_process(occam::Process& p, Stage s, ValueChannel<F>* input, Valu
   std::uint32_t next = 0;
   if (s.first) co_await occam::Timer::read(p, next);
   Values<F> message{};
+  const std::vector<std::string> marks = mark_labels(s.level + 1);  // up to this stage's level
   for (std::uint64_t k = 0; k < s.periods; ++k) {
     sim::Time started;
     if (s.first) {
@@ -77,6 +78,7 @@ sim::Task stage_process(occam::Process& p, Stage s, ValueChannel<F>* input, Valu
       loop.charge_next();
       co_await occam::Timer::wait_after(p, next);
       clock.sampled.push_back(p.now());
+      occam::mark(p, marks[0]);
       started = p.now();
       co_await input->in(p, message);
       for (std::size_t i = 0; i < shape.sample.size(); ++i) c->preset(shape.sample[i], message[i]);
@@ -93,9 +95,11 @@ sim::Task stage_process(occam::Process& p, Stage s, ValueChannel<F>* input, Valu
     sim::Time at[2];
     co_await occam::Timer::read(p, t[0]);
     at[0] = p.now();
+    occam::mark(p, marks[s.level + 1]);
     for (std::size_t op : *s.operations) c->evaluate(op);
     co_await occam::Timer::read(p, t[1]);
     at[1] = p.now();
+    if (s.last) occam::mark(p, marks.back());
     record.add_levels(t, at, timer.tick_ns, s.level);
     if (!s.last) {
       for (std::size_t i = 0; i < s.to_hop->size(); ++i) message[i] = c->value((*s.to_hop)[i]);

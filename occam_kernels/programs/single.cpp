@@ -23,6 +23,7 @@ sim::Task controller_process(occam::Process& p, Setup s, ValueChannel<F>& sensor
   const std::size_t levels = s.levels->size();
   std::vector<std::uint32_t> t(levels + 1);
   std::vector<sim::Time> at(levels + 1);
+  const std::vector<std::string> marks = mark_labels(levels);
   std::uint32_t next = 0;
   co_await occam::Timer::read(p, next);  // tim ? next
   Values<F> sample{}, out{};
@@ -31,6 +32,7 @@ sim::Task controller_process(occam::Process& p, Setup s, ValueChannel<F>& sensor
     next += timer.ticks;
     co_await occam::Timer::wait_after(p, next);
     const sim::Time sampled = p.now();
+    occam::mark(p, marks[0]);
     co_await sensors.in(p, sample);  // sensors ? q1; q2; ...
     for (std::size_t i = 0; i < shape.sample.size(); ++i) c->preset(shape.sample[i], sample[i]);
     if (k == 0) {  // q(k-1) for the first period: the robot at rest where it starts
@@ -38,10 +40,12 @@ sim::Task controller_process(occam::Process& p, Setup s, ValueChannel<F>& sensor
     }
     co_await occam::Timer::read(p, t[0]);
     at[0] = p.now();
+    occam::mark(p, marks[1]);
     for (std::size_t level = 0; level < levels; ++level) {
       for (std::size_t op : (*s.levels)[level]) c->evaluate(op);
       co_await occam::Timer::read(p, t[level + 1]);
       at[level + 1] = p.now();
+      occam::mark(p, marks[level + 2]);
     }
     for (std::size_t i = 0; i < shape.outputs.size(); ++i) out[i] = c->value(shape.outputs[i]);
     co_await actuators.out(p, out);  // actuators ! tau1; tau2

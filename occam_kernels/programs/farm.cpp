@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "emulator/occam/alt.hpp"
-#include "emulator/occam/timer.hpp"
+#include "occam_kernels/programs/period_process.hpp"
 #include "occam_kernels/programs/shipped.hpp"
 
 #include <fmt/format.h>
@@ -187,55 +187,23 @@ sim::Task run_level(occam::Process& p, Master<F>& m, const std::vector<std::size
   }
 }
 
+// The farm: a level's operations go to the workers (run_level).
+template <class F>
+struct FarmLevels {
+  static constexpr bool awaits = true;
+  Master<F>& m;
+  const std::vector<std::vector<std::size_t>>& operations;
+  sim::Task run(occam::Process& p, std::size_t level) { return run_level(p, m, operations[level]); }
+};
+
 template <class F>
 sim::Task farm_master(occam::Process& p, FarmSetup s, FarmRoutes routes, std::vector<FarmChannel*> down,
                       std::vector<FarmChannel*> up, ValueChannel<F>& sensors, ValueChannel<F>& actuators,
                       program::ProgramRecord& record) {
   const PeriodTimer timer = PeriodTimer::for_process(p, s.period_s, record);
   Master<F> m(p, s, std::move(routes), std::move(down), std::move(up), timer.ticks);
-  PeriodLoop& loop = m.loop;
-  const auto& shape = *s.shape;
-  const std::size_t levels = s.levels->size();
-  std::vector<std::uint32_t> t(levels + 1);
-  std::vector<sim::Time> at(levels + 1);
-  const std::vector<std::string> marks = mark_labels(levels);
-  std::uint32_t next = 0;
-  co_await occam::Timer::read(p, next);
-  Values<F> sample{}, out{};
-  for (std::uint64_t k = 0; k < s.periods; ++k) {
-    loop.charge_next();
-    next += timer.ticks;
-    co_await occam::Timer::wait_after(p, next);
-    const sim::Time sampled = p.now();
-    occam::mark(p, marks[0]);
-    co_await sensors.in(p, sample);
-    for (std::size_t i = 0; i < shape.sample.size(); ++i) m.c->preset(shape.sample[i], sample[i]);
-    if (k == 0) {
-      for (const auto& [from, to] : shape.history) m.c->preset(to, m.c->value(from));
-    }
-    co_await occam::Timer::read(p, t[0]);
-    at[0] = p.now();
-    occam::mark(p, marks[1]);
-    for (std::size_t level = 0; level < levels; ++level) {
-      co_await run_level(p, m, (*s.levels)[level]);
-      co_await occam::Timer::read(p, t[level + 1]);
-      at[level + 1] = p.now();
-      occam::mark(p, marks[level + 2]);
-    }
-    for (std::size_t i = 0; i < shape.outputs.size(); ++i) out[i] = m.c->value(shape.outputs[i]);
-    co_await actuators.out(p, out);
-    m.c->shift_history();
-    const bool more = loop.end_iteration();
-
-    const sim::Duration latency = p.now() - sampled;
-    // The loop's own instructions end this period's work (tin spends them anyway, at once).
-    co_await p.spend();
-    record.add_levels(t, at, timer.tick_ns);
-    // The throughput is bound by the periods that another follows (the last one's loop exit
-    // starts nothing), unless there is only one.
-    record.add_latency(latency, more || s.periods == 1 ? p.now() - sampled : sim::Duration{});
-    record.add_outputs<F>(std::span<const F>(out.data(), shape.outputs.size()));
-  }
+  FarmLevels<F> levels{m, *s.levels};
+  co_await period_process<F>(p, s, *m.c, m.loop, timer, levels, sensors, actuators, record);
   // Stop every worker, then take their last results: the run ends with no process blocked.
   for (std::size_t w = 0; w < m.busy.size(); ++w) {
     m.header = pack(Header{kStop, static_cast<std::int32_t>(w), 0});

@@ -6,10 +6,11 @@ namespace {
 constexpr std::int64_t kTickPs = 1'000'000;  // the environment keeps time in microseconds
 }
 
-void Environment::spend(Process& p, std::coroutine_handle<> h) {
+std::coroutine_handle<> Environment::spend(Process& p, std::coroutine_handle<> h) {
   p.take_pending();
   p.request_yield(false);
   kernel_.resume_at(kernel_.now(), h);
+  return std::noop_coroutine();
 }
 
 bool Environment::spend_now(Process& p) {
@@ -17,7 +18,10 @@ bool Environment::spend_now(Process& p) {
   return true;
 }
 
-void Environment::block(Process& p, std::coroutine_handle<> h) { p.set_resume_point(h); }
+std::coroutine_handle<> Environment::block(Process& p, std::coroutine_handle<> h) {
+  p.set_resume_point(h);
+  return std::noop_coroutine();
+}
 
 void Environment::make_ready(Process& p) {
   p.set_wait_state({WaitState::Kind::running, {}});

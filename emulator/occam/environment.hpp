@@ -17,9 +17,9 @@ class Environment final : public Scheduler {
   explicit Environment(sim::Kernel& k, std::string name = "environment") : kernel_(k), name_(std::move(name)) {}
   sim::Kernel& kernel() override { return kernel_; }
   const std::string& name() const override { return name_; }
-  void spend(Process& p, std::coroutine_handle<> h) override;
+  std::coroutine_handle<> spend(Process& p, std::coroutine_handle<> h) override;
   bool spend_now(Process& p) override;
-  void block(Process& p, std::coroutine_handle<> h) override;
+  std::coroutine_handle<> block(Process& p, std::coroutine_handle<> h) override;
   void make_ready(Process& p) override;
   void terminate(Process& p) override;
   std::uint32_t timer(Priority pri) const override;

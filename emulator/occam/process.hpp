@@ -62,11 +62,15 @@ class Scheduler {
   virtual sim::Kernel& kernel() = 0;
   virtual const std::string& name() const = 0;
   // Spend p's pending cycles on the CPU, then resume h (p may be preempted or timesliced).
-  virtual void spend(Process& p, std::coroutine_handle<> h) = 0;
+  // Returns the coroutine to run now, by symmetric transfer: one whose time has come with
+  // nothing to come before it (a direct switch, architecture.md "Execution"), or
+  // std::noop_coroutine() when an event will resume it.
+  virtual std::coroutine_handle<> spend(Process& p, std::coroutine_handle<> h) = 0;
   // The fast path of spend: if nothing can interrupt, spend p's cycles now and return true.
   virtual bool spend_now(Process& p) = 0;
   // p has blocked (its pending cycles are spent): free the CPU; h resumes after make_ready(p).
-  virtual void block(Process& p, std::coroutine_handle<> h) = 0;
+  // Returns the coroutine to run now, as spend does (the next process, given the CPU).
+  virtual std::coroutine_handle<> block(Process& p, std::coroutine_handle<> h) = 0;
   // A blocked (or new) process becomes ready to run.
   virtual void make_ready(Process& p) = 0;
   // The same, for a wake-up by a link engine (its message done, or a byte in the buffer for an
@@ -120,7 +124,7 @@ class Process {
       if (p.yield_requested_) return false;
       return p.pending_ == 0 || p.where_->spend_now(p);
     }
-    void await_suspend(std::coroutine_handle<> h) { p.where_->spend(p, h); }
+    std::coroutine_handle<> await_suspend(std::coroutine_handle<> h) { return p.where_->spend(p, h); }
     void await_resume() const noexcept {}
   };
   SpendAwaiter spend() { return {*this}; }
@@ -131,7 +135,7 @@ class Process {
   struct BlockAwaiter {
     Process& p;
     bool await_ready() const noexcept { return false; }
-    void await_suspend(std::coroutine_handle<> h) { p.where_->block(p, h); }
+    std::coroutine_handle<> await_suspend(std::coroutine_handle<> h) { return p.where_->block(p, h); }
     void await_resume() const noexcept {}
   };
   // Takes the object's name by reference: no temporaries in co_await expressions (GCC 12).

@@ -24,7 +24,7 @@ class Timer {
       p.charge(Operation::timer_read);
       return p.spend().await_ready();
     }
-    void await_suspend(std::coroutine_handle<> h) { p.where().spend(p, h); }
+    std::coroutine_handle<> await_suspend(std::coroutine_handle<> h) { return p.where().spend(p, h); }
     void await_resume() { t = p.where().timer(p.priority()); }
   };
   static ReadAwaiter read(Process& p, std::uint32_t& t) { return {p, t}; }

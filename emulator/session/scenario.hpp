@@ -37,6 +37,10 @@ struct Scenario {
   // An observer of the run (processors, links, the program's marks); off when null. It only
   // watches: the report is the same with or without.
   occam::Probe* probe = nullptr;
+  // Every processor without direct switches (Processor::set_direct_switches): each dispatch
+  // waits for an event, as the reference the differential tests compare against. The same
+  // report, slower.
+  bool queued_switches = false;
 };
 
 // The emulated program failed: deadlock, a process threw, the time bound was reached.

@@ -197,6 +197,9 @@ struct Session::State {
   sim::Time bound;
   State(const Registry& registry, const Scenario& sc) : s(resolve(registry, sc)), scenario(sc), network(scenario.topology) {
     if (scenario.probe != nullptr) network.set_probe(scenario.probe);  // before any process exists
+    if (sc.queued_switches) {
+      for (const auto& cpu : network.processors()) cpu->set_direct_switches(false);
+    }
     const ProgramContext context{scenario.topology, network, s.values, record, s.controller, s.periods, s.period_s};
     instance = s.program->build(context);
     if (sc.detailed_links) {

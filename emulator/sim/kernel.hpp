@@ -68,13 +68,17 @@ class Kernel {
   void stop() { stop_requested_ = true; }
 
   // Moves the clock to t at once if no event could come before it (the queue's next event is
-  // later than t and t is within the run's limit): a burst of CPU time with nothing to
-  // interfere needs no event, and gives the same times as if it had one.
+  // later than t, t is within the run's limit and stop() was not called): a burst of CPU time
+  // with nothing to interfere needs no event, and gives the same times as if it had one. What
+  // runs next stands for that event, an ordinary one (ordinary_events_done() is false), even
+  // when the caller is a late event.
   bool try_advance(Time t) {
-    if (t > limit_ || !now_ordinary_.empty() || !now_late_.empty() || (!heap_.empty() && heap_.front().at <= t)) {
+    if (t > limit_ || stop_requested_ || !now_ordinary_.empty() || !now_late_.empty() ||
+        (!heap_.empty() && heap_.front().at <= t)) {
       return false;
     }
     now_ = t;
+    in_ordinary_event_ = true;
     return true;
   }
 

@@ -36,13 +36,29 @@ std::vector<const Process*> Processor::processes() const { return processes_.liv
 
 // --- the CPU ---------------------------------------------------------------------------------
 
-void Processor::start_burst(Process& p) {
+bool Processor::start_burst(Process& p, bool direct) {
   const std::uint64_t cycles = p.take_pending();
   p.busy_cycles += cycles;
   in_burst_ = true;
   burst_start_ = kernel_.now();
   burst_end_ = burst_start_ + clock_.cycles(cycles);
+  // A direct switch: the burst runs to its end (no timeslice can cut it) and nothing in the
+  // network comes first, so its end event would be the next to run: spend it now instead.
+  if (direct && direct_switches_ && !ending_instant_) {
+    const bool timesliced = p.priority() == Priority::low && !ready_[1].empty() &&
+                            std::max(timeslice_deadline_, burst_start_) < burst_end_;
+    if (!timesliced && kernel_.try_advance(burst_end_)) {
+      account_burst();
+      return true;
+    }
+  }
   schedule_burst_end();
+  return false;
+}
+
+std::coroutine_handle<> Processor::switch_to_next() {
+  if (dispatch_next(true)) return current_->resume_point();
+  return std::noop_coroutine();
 }
 
 // The burst ends when its cycles are spent, or earlier at the timeslice deadline if another
@@ -102,7 +118,7 @@ void Processor::interrupt_current() {
   ++preemptions_;
 }
 
-void Processor::dispatch(Process& p, std::uint64_t latency_cycles, bool resumes_interrupted) {
+bool Processor::dispatch(Process& p, std::uint64_t latency_cycles, bool resumes_interrupted, bool direct) {
   current_ = &p;
   p.set_wait_state({occam::WaitState::Kind::running, {}});
   if (probe_ != nullptr) [[unlikely]] report_dispatch(p);
@@ -117,23 +133,23 @@ void Processor::dispatch(Process& p, std::uint64_t latency_cycles, bool resumes_
         (now / period + facts::timeslice_ticks_to_yield) * period));
   }
   p.charge(latency_cycles);
-  start_burst(p);
+  return start_burst(p, direct);
 }
 
-void Processor::dispatch_next() {
+bool Processor::dispatch_next(bool direct) {
   if (!ready_[0].empty()) {
     Process* p = ready_[0].front();
     ready_[0].pop_front();
-    dispatch(*p, interrupted_ != nullptr ? facts::preempt_latency_cycles : 0);
-  } else if (interrupted_ != nullptr) {
-    dispatch(*std::exchange(interrupted_, nullptr), 0, true);
-  } else if (!ready_[1].empty()) {
+    return dispatch(*p, interrupted_ != nullptr ? facts::preempt_latency_cycles : 0, false, direct);
+  }
+  if (interrupted_ != nullptr) return dispatch(*std::exchange(interrupted_, nullptr), 0, true, direct);
+  if (!ready_[1].empty()) {
     Process* p = ready_[1].front();
     ready_[1].pop_front();
-    dispatch(*p, 0);
-  } else if (probe_ != nullptr) [[unlikely]] {
-    report_idle();
+    return dispatch(*p, 0, false, direct);
   }
+  if (probe_ != nullptr) [[unlikely]] report_idle();
+  return false;
 }
 
 // --- the probe ------------------------------------------------------------------------------
@@ -147,32 +163,34 @@ void Processor::report_burst(const Process& p, sim::Time start, sim::Time end) c
 
 // --- occam::Scheduler -------------------------------------------------------------------------
 
-void Processor::spend(Process& p, std::coroutine_handle<> h) {
+std::coroutine_handle<> Processor::spend(Process& p, std::coroutine_handle<> h) {
   p.set_resume_point(h);
   if (p.yield_requested()) {
     // A high-priority process became ready while p (low) was running its code.
     p.request_yield(false);
     interrupt_current();
-    dispatch_next();
-    return;
+    return switch_to_next();
   }
   if (p.priority() == Priority::low && !ready_[1].empty() && kernel_.now() >= timeslice_deadline_) {
     p.set_wait_state({occam::WaitState::Kind::ready, {}});
     ready_[1].push_back(&p);
     current_ = nullptr;
     ++timeslices_;
-    dispatch_next();
-    return;
+    return switch_to_next();
   }
-  start_burst(p);
+  return start_burst(p, true) ? h : std::noop_coroutine();
 }
 
 bool Processor::spend_now(Process& p) {
   if (current_ != &p || in_burst_) return false;
-  if (p.priority() == Priority::low && !ready_[1].empty()) return false;  // may be timesliced
   const std::uint64_t cycles = p.pending();
   const sim::Time start = kernel_.now();
   const sim::Duration d = clock_.cycles(cycles);
+  // Another low-priority process waits: this burst must not reach the timeslice deadline
+  // (spend would then timeslice it, or its burst end would come at the deadline).
+  if (p.priority() == Priority::low && !ready_[1].empty() && !(direct_switches_ && start + d <= timeslice_deadline_)) {
+    return false;
+  }
   if (!kernel_.try_advance(start + d)) return false;
   p.take_pending();
   p.busy_cycles += cycles;
@@ -181,12 +199,12 @@ bool Processor::spend_now(Process& p) {
   return true;
 }
 
-void Processor::block(Process& p, std::coroutine_handle<> h) {
+std::coroutine_handle<> Processor::block(Process& p, std::coroutine_handle<> h) {
   p.set_resume_point(h);
   p.request_yield(false);
   current_ = nullptr;
   if (probe_ != nullptr) [[unlikely]] report_block(p);
-  dispatch_next();
+  return switch_to_next();
 }
 
 void Processor::make_ready(Process& p) {

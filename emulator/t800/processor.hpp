@@ -39,9 +39,9 @@ class Processor final : public occam::Scheduler {
   // create + start in one.
   Process& run(std::string name, Priority pri, sim::Task body);
 
-  void spend(Process& p, std::coroutine_handle<> h) override;
+  std::coroutine_handle<> spend(Process& p, std::coroutine_handle<> h) override;
   bool spend_now(Process& p) override;
-  void block(Process& p, std::coroutine_handle<> h) override;
+  std::coroutine_handle<> block(Process& p, std::coroutine_handle<> h) override;
   void make_ready(Process& p) override;
   void make_ready_after_instant(Process& p) override;
   void terminate(Process& p) override;
@@ -50,6 +50,14 @@ class Processor final : public occam::Scheduler {
   std::uint32_t cycles(occam::Operation op, std::uint32_t bytes = 0) const override;
   void wake_at(sim::Time t, Process& p) override;
   void cancel_wake(Process& p) override;
+
+  // Direct switches (the default): when a process deschedules or is timesliced and the next
+  // one's burst can end before anything else in the network happens, the CPU passes to it by
+  // symmetric transfer, without a kernel event (architecture.md, "Execution"). Off, every
+  // dispatch waits for its burst's end event: the reference the differential tests compare
+  // against. Times are the same either way.
+  void set_direct_switches(bool on) { direct_switches_ = on; }
+  bool direct_switches() const { return direct_switches_; }
 
   // Observations for reports.
   sim::Duration busy(Priority pri) const { return busy_[pri == Priority::high ? 0 : 1]; }
@@ -64,9 +72,13 @@ class Processor final : public occam::Scheduler {
   static void on_wake(void* self, std::uint64_t arg);
   static void on_instant_end(void* self, std::uint64_t);
 
-  void dispatch(Process& p, std::uint64_t latency_cycles, bool resumes_interrupted = false);
-  void dispatch_next();
-  void start_burst(Process& p);
+  // Each returns whether the burst it started has already ended (a direct switch: the caller
+  // resumes the process), which it tries only when `direct` (the caller can transfer to it).
+  bool dispatch(Process& p, std::uint64_t latency_cycles, bool resumes_interrupted = false, bool direct = false);
+  bool dispatch_next(bool direct = false);
+  bool start_burst(Process& p, bool direct = false);
+  // dispatch_next(true), as the coroutine to transfer to.
+  std::coroutine_handle<> switch_to_next();
   void schedule_burst_end();
   void interrupt_current();  // a high-priority process takes the CPU from a low-priority one
   void account_burst();
@@ -90,6 +102,7 @@ class Processor final : public occam::Scheduler {
   Process* interrupted_ = nullptr;  // the low-priority process a high one preempted
   std::deque<Process*> ready_[2];   // [0] high, [1] low
   bool in_burst_ = false;
+  bool direct_switches_ = true;
   sim::Time burst_start_, burst_end_;
   std::uint64_t burst_epoch_ = 0;   // guards the pending burst-end event
   sim::Time timeslice_deadline_;    // when the current low-priority process must yield

@@ -11,5 +11,7 @@ add_executable(t800emu t800emu.cpp)
 target_link_libraries(t800emu PRIVATE t800emu_app Boost::program_options)
 
 # Benchmarks are run on purpose, not as tests: cmake --build build/release --target t800emu-bench
-add_executable(t800emu-bench EXCLUDE_FROM_ALL bench.cpp)
+# The suite also runs COMMSTIME, the same source as the docs/examples/commstime user program.
+add_executable(t800emu-bench EXCLUDE_FROM_ALL bench.cpp ${PROJECT_SOURCE_DIR}/docs/examples/commstime/commstime.cpp)
 target_link_libraries(t800emu-bench PRIVATE t800emu_app)
+target_compile_definitions(t800emu-bench PRIVATE T800EMU_TOPOLOGIES_DIR="${PROJECT_SOURCE_DIR}/topologies")

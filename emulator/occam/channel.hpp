@@ -47,6 +47,33 @@ class ChannelBase {
 
   std::uint64_t messages = 0;  // completed communications, for reports
 
+  // co_await of one communication without a coroutine frame in the common case: a soft
+  // channel whose instruction's cycles can be spent at once (Process::SpendAwaiter) either
+  // meets the other process there and carries on, or deschedules in await_suspend. Otherwise
+  // (a transport, or cycles that must wait for the CPU) a coroutine runs the rest.
+  class Exchange {
+   public:
+    bool await_ready();
+    std::coroutine_handle<> await_suspend(std::coroutine_handle<> h);
+    void await_resume() {
+      rest_.await_resume();  // rethrows what the rest threw, if it ran
+    }
+
+   protected:
+    Exchange(ChannelBase& c, Process& p, std::uint32_t bytes, bool output)
+        : c_(c), p_(p), bytes_(bytes), output_(output) {}
+    ChannelBase& c_;
+    Process& p_;
+    const void* src_ = nullptr;  // the message (output)
+    void* dst_ = nullptr;        // where it goes (input)
+
+   private:
+    std::uint32_t bytes_;
+    bool output_;
+    bool blocks_ = false;  // await_ready found nobody: await_suspend deschedules
+    sim::Task rest_;       // the general path, when taken
+  };
+
  protected:
   // bytes: this communication's length on the wire (an occam counted array, n::a, sends
   // fewer than the largest message); both ends must agree, as in occam.
@@ -55,6 +82,12 @@ class ChannelBase {
   virtual void copy(void* dst, const void* src) const = 0;
 
  private:
+  // The soft channel's rendezvous, once the instruction's cycles are spent: true if the other
+  // process was there (the message has moved), false if p must wait (it is registered).
+  bool output_meets(Process& p, const void* src);
+  bool input_meets(Process& p, void* dst);
+  sim::Task output_rest(Process& p, const void* src);  // spend, then meet or wait
+  sim::Task input_rest(Process& p, void* dst);
   void notify_alter();
 
   std::string name_;
@@ -76,15 +109,31 @@ class Channel final : public ChannelBase {
  public:
   explicit Channel(std::string name, std::uint32_t bytes = sizeof(T))
       : ChannelBase(std::move(name), bytes) {}
-  sim::Task out(Process& p, T value) { return send(p, std::move(value), message_bytes()); }
-  sim::Task in(Process& p, T& dst) { return input_bytes(p, &dst, message_bytes()); }
+
+  // c ! value: the value lives in the awaiter (in the awaiting frame) until the reader has it.
+  class Output final : public Exchange {
+   public:
+    Output(Channel& c, Process& p, T value, std::uint32_t bytes) : Exchange(c, p, bytes, true), value_(std::move(value)) {}
+    bool await_ready() {
+      src_ = &value_;
+      return Exchange::await_ready();
+    }
+
+   private:
+    T value_;
+  };
+  class Input final : public Exchange {
+   public:
+    Input(Channel& c, Process& p, T& dst, std::uint32_t bytes) : Exchange(c, p, bytes, false) { dst_ = &dst; }
+  };
+
+  Output out(Process& p, T value) { return Output(*this, p, std::move(value), message_bytes()); }
+  Input in(Process& p, T& dst) { return Input(*this, p, dst, message_bytes()); }
   // A communication of the first `bytes` of T (at most message_bytes()).
-  sim::Task out(Process& p, T value, std::uint32_t bytes) { return send(p, std::move(value), bytes); }
-  sim::Task in(Process& p, T& dst, std::uint32_t bytes) { return input_bytes(p, &dst, bytes); }
+  Output out(Process& p, T value, std::uint32_t bytes) { return Output(*this, p, std::move(value), bytes); }
+  Input in(Process& p, T& dst, std::uint32_t bytes) { return Input(*this, p, dst, bytes); }
 
  private:
-  // The value lives in this coroutine's frame until the reader has copied it.
-  sim::Task send(Process& p, T value, std::uint32_t bytes) { co_await output_bytes(p, &value, bytes); }
   void copy(void* dst, const void* src) const override {
     *static_cast<T*>(dst) = *static_cast<const T*>(src);
   }

@@ -102,6 +102,7 @@ class [[nodiscard]] Task {
     void unhandled_exception() noexcept { error = std::current_exception(); }
   };
 
+  Task() = default;  // no coroutine: a place for one, filled later (awaiting it does nothing)
   Task(Task&& o) noexcept : h_(std::exchange(o.h_, {})) {}
   Task& operator=(Task&& o) noexcept {
     if (this != &o) {

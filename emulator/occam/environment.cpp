@@ -24,12 +24,13 @@ std::coroutine_handle<> Environment::block(Process& p, std::coroutine_handle<> h
 }
 
 void Environment::make_ready(Process& p) {
-  p.set_wait_state({WaitState::Kind::running, {}});
+  p.set_wait_kind(WaitState::Kind::running);
   kernel_.resume_at(kernel_.now(), p.resume_point());
 }
 
-void Environment::terminate(Process& p) {
+std::coroutine_handle<> Environment::terminate(Process& p) {
   processes_.remove(p);
+  return std::noop_coroutine();
 }
 
 std::uint32_t Environment::timer(Priority) const {
@@ -59,12 +60,21 @@ void Environment::on_wake(void* self, std::uint64_t arg) {
   if (kind == WaitState::Kind::timer || (kind == WaitState::Kind::alt && p.alt_guard_ready())) env.make_ready(p);
 }
 
+std::string Environment::task_name(const void* process) {
+  const auto& p = *static_cast<const Process*>(process);
+  return p.where().name() + ":" + p.name();
+}
+
 Process& Environment::create(std::string name, Priority pri) {
   return processes_.add(std::make_unique<Process>(std::move(name), pri, *this));
 }
 
+Process& Environment::create(BranchName name, Priority pri) {
+  return processes_.add(std::make_unique<Process>(name, pri, *this));
+}
+
 void Environment::start(Process& p, sim::Task body) {
-  kernel_.spawn(run_process(p, std::move(body)), name_ + ":" + p.name());
+  kernel_.spawn(run_process(p, std::move(body)), &task_name, &p);
 }
 
 Process& Environment::run(std::string name, sim::Task body) {

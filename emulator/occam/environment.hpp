@@ -21,19 +21,21 @@ class Environment final : public Scheduler {
   bool spend_now(Process& p) override;
   std::coroutine_handle<> block(Process& p, std::coroutine_handle<> h) override;
   void make_ready(Process& p) override;
-  void terminate(Process& p) override;
+  std::coroutine_handle<> terminate(Process& p) override;
   std::uint32_t timer(Priority pri) const override;
   sim::Time time_after(Priority pri, std::uint32_t t) const override;
   std::uint32_t cycles(Operation, std::uint32_t) const override { return 0; }
   void wake_at(sim::Time t, Process& p) override;
   void cancel_wake(Process& p) override { ++p.wake_epoch; }
   Process& create(std::string name, Priority pri) override;
+  Process& create(occam::BranchName name, Priority pri) override;
   void start(Process& p, sim::Task body) override;
   Process& run(std::string name, sim::Task body);
   std::vector<const Process*> processes() const;
 
  private:
   static void on_wake(void* self, std::uint64_t arg);
+  static std::string task_name(const void* process);  // "environment:name", for failures
   sim::Kernel& kernel_;
   std::string name_;
   ProcessTable processes_;

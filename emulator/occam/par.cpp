@@ -8,7 +8,8 @@ struct Join {
   std::size_t remaining;
 };
 
-sim::Task branch_body(Process& self, Par::Branch make, Join& join) {
+// `make` is the Par's own: the Par outlives its branches (the parent waits in Par::run).
+sim::Task branch_body(Process& self, const Par::Branch& make, Join& join) {
   co_await make(self);
   self.charge(Operation::end_process);
   co_await self.spend();
@@ -21,8 +22,7 @@ sim::Task Par::run(Process& parent) {
   if (branches_.empty()) co_return;
   for (std::size_t i = 0; i < branches_.size(); ++i) {
     parent.charge(Operation::start_process);
-    Process& child = parent.where().create(
-        parent.name() + "." + name_ + "[" + std::to_string(i) + "]", parent.priority());
+    Process& child = parent.where().create(BranchName{&parent, &name_, static_cast<std::uint32_t>(i)}, parent.priority());
     parent.where().start(child, branch_body(child, branches_[i], join));
   }
   co_await parent.spend();

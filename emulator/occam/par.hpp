@@ -4,7 +4,8 @@
 // parent). A branch is a Task taking its Process& as first parameter.
 #include <functional>
 #include <string>
-#include <vector>
+
+#include <boost/container/small_vector.hpp>
 
 #include "emulator/occam/process.hpp"
 
@@ -22,7 +23,9 @@ class Par {
 
  private:
   std::string name_;
-  std::vector<Branch> branches_;
+  // Most PARs have a few branches: they live in the Par itself, which is often made anew at
+  // every pass of a loop.
+  boost::container::small_vector<Branch, 4> branches_;
 };
 
 }  // namespace t800emu::occam

@@ -33,7 +33,8 @@ sim::Task run_process(Process& p, sim::Task body) {
   co_await body;
   co_await p.spend();
   p.set_finished();
-  p.where().terminate(p);
+  sim::Kernel& k = p.where().kernel();
+  k.hand_over_at_end(p.where().terminate(p));  // p is gone: touch nothing of it from here
 }
 
 }  // namespace t800emu::occam

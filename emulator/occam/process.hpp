@@ -53,6 +53,14 @@ enum class Operation {
 class Process;
 class Probe;
 
+// A PAR's branch, named "parent.par[index]" only when someone asks (a probe, a deadlock
+// report): the parent and the PAR's name outlive it, as the parent waits for its branches.
+struct BranchName {
+  const Process* parent = nullptr;
+  const std::string* par = nullptr;
+  std::uint32_t index = 0;
+};
+
 class Scheduler {
  public:
   virtual ~Scheduler() = default;
@@ -79,8 +87,8 @@ class Scheduler {
   // events that woke them (a link's events may be computed in closed form, in another order
   // than the packet-by-packet model's). A process no longer blocked by then is left alone.
   virtual void make_ready_after_instant(Process& p) { make_ready(p); }
-  // p has ended: free the CPU.
-  virtual void terminate(Process& p) = 0;
+  // p has ended: free the CPU. Returns the coroutine to run once p's is gone, as block does.
+  virtual std::coroutine_handle<> terminate(Process& p) = 0;
   // Value of the timer of the given priority (timer 0: high, timer 1: low), in ticks.
   virtual std::uint32_t timer(Priority pri) const = 0;
   // The earliest time at which timer(pri) is AFTER t (i.e. timer − t > 0, modulo 2^32).
@@ -92,6 +100,7 @@ class Scheduler {
   virtual void cancel_wake(Process& p) = 0;
   // New processes started by PAR run here.
   virtual Process& create(std::string name, Priority pri) = 0;
+  virtual Process& create(BranchName name, Priority pri) = 0;
   virtual void start(Process& p, sim::Task body) = 0;
 
  protected:
@@ -102,10 +111,17 @@ class Process {
  public:
   Process(std::string name, Priority pri, Scheduler& where)
       : name_(std::move(name)), priority_(pri), where_(&where) {}
+  Process(BranchName name, Priority pri, Scheduler& where) : branch_(name), priority_(pri), where_(&where) {}
   Process(const Process&) = delete;
   Process& operator=(const Process&) = delete;
 
-  const std::string& name() const { return name_; }
+  const std::string& name() const {
+    if (branch_.parent != nullptr) [[unlikely]] {
+      name_ = branch_.parent->name() + "." + *branch_.par + "[" + std::to_string(branch_.index) + "]";
+      branch_.parent = nullptr;
+    }
+    return name_;
+  }
   Priority priority() const { return priority_; }
   Scheduler& where() const { return *where_; }
   sim::Time now() const { return where_->kernel().now(); }
@@ -157,6 +173,12 @@ class Process {
   // Scheduler bookkeeping.
   const WaitState& wait_state() const { return wait_; }
   void set_wait_state(WaitState w) { wait_ = std::move(w); }
+  // Running or ready: the object's name stays, unread, so that the next block() on the same
+  // object need not copy it again.
+  void set_wait_kind(WaitState::Kind k) {
+    wait_.kind = k;
+    wait_.timed = false;
+  }
   std::coroutine_handle<> resume_point() const { return resume_; }
   void set_resume_point(std::coroutine_handle<> h) { resume_ = h; }
   void request_yield(bool on) { yield_requested_ = on; }
@@ -186,9 +208,11 @@ class Process {
   // Bumped to void pending timer wake-ups. The scheduler starts it where the slot's previous
   // process left off, so (slot, epoch) names one wake-up of one process, never a later one's.
   std::uint32_t wake_epoch = 0;
+  Process* next_ready = nullptr;  // the next in its scheduler's run queue (t800::ReadyQueue)
 
  private:
-  std::string name_;
+  mutable std::string name_;
+  mutable BranchName branch_{};
   Priority priority_;
   Scheduler* where_;
   std::uint64_t pending_ = 0;

@@ -16,7 +16,11 @@ std::coroutine_handle<> Task::FinalAwaiter::await_suspend(Handle h) noexcept {
   if (p.continuation) return p.continuation;
   // A top-level task: the kernel destroys the frame now (it is suspended at its final point, so
   // this is allowed); nothing here may touch the frame afterwards.
-  if (p.owner != nullptr) p.owner->task_finished(p.slot);
+  if (p.owner != nullptr) {
+    Kernel& k = *p.owner;
+    k.task_finished(p.slot);
+    if (k.successor_) return std::exchange(k.successor_, {});
+  }
   return std::noop_coroutine();
 }
 
@@ -107,17 +111,29 @@ void Kernel::call_late_at(Time t, Callback fn, void* target, std::uint64_t arg, 
   push(Event{t, kLate | next_seq_++, fn, target, arg, g});
 }
 
+std::size_t Kernel::add_spawned(Spawned s) {
+  if (!free_slots_.empty()) {
+    const std::size_t slot = free_slots_.back();
+    free_slots_.pop_back();
+    spawned_[slot] = std::move(s);
+    return slot;
+  }
+  spawned_.push_back(std::move(s));
+  return spawned_.size() - 1;
+}
+
+void Kernel::spawn(Task task, Namer name, const void* context) {
+  auto h = task.release();
+  const std::size_t slot = add_spawned(Spawned{h, {}, name, context});
+  h.promise().owner = this;
+  h.promise().slot = slot;
+  ++live_;
+  resume_at(now_, h);
+}
+
 void Kernel::spawn(Task task, std::string name) {
   auto h = task.release();
-  std::size_t slot;
-  if (!free_slots_.empty()) {
-    slot = free_slots_.back();
-    free_slots_.pop_back();
-    spawned_[slot] = Spawned{h, std::move(name)};
-  } else {
-    slot = spawned_.size();
-    spawned_.push_back(Spawned{h, std::move(name)});
-  }
+  const std::size_t slot = add_spawned(Spawned{h, std::move(name)});
   h.promise().owner = this;
   h.promise().slot = slot;
   ++live_;
@@ -133,7 +149,7 @@ void Kernel::task_finished(std::size_t slot) {
   auto& p = s.handle.promise();
   if (p.error && !failure_) {
     failure_ = p.error;
-    failed_name_ = s.name;
+    failed_name_ = s.namer != nullptr ? s.namer(s.context) : s.name;
   }
   s.handle.destroy();
   s.handle = {};

@@ -61,6 +61,15 @@ class Kernel {
   // The frame is destroyed as soon as the task ends (its exception, if any, kept for run()), so
   // a program that starts processes for ever (a PAR in a loop) runs in bounded memory.
   void spawn(Task task, std::string name);
+  // The same, with the name made only if the task fails (name(context), called while the task
+  // ends): processes start at every PAR, and most never need a name.
+  using Namer = std::string (*)(const void* context);
+  void spawn(Task task, Namer name, const void* context);
+
+  // The coroutine to run, by symmetric transfer, once the top-level task now ending has been
+  // destroyed: a task's last act, such as handing its CPU to the next process (a direct
+  // switch; occam::run_process). Cleared as it is taken.
+  void hand_over_at_end(std::coroutine_handle<> next) { successor_ = next; }
 
   // Runs events up to and including `limit`; throws ProcessError if a task throws. When it
   // returns time_limit, now() is the limit (every event up to it has run, none after).
@@ -128,7 +137,10 @@ class Kernel {
   struct Spawned {
     Task::Handle handle;
     std::string name;
+    Namer namer = nullptr;  // if set, makes the name from context instead
+    const void* context = nullptr;
   };
+  std::size_t add_spawned(Spawned s);
 
   // Events scheduled for the time the clock stands at, in the order scheduled; emptied (and so
   // holding one time only) before the clock moves on. An instant can run for ever (zero-time
@@ -177,6 +189,7 @@ class Kernel {
   std::vector<Spawned> spawned_;          // a null handle marks a free slot
   std::vector<std::size_t> free_slots_;   // slots of ended tasks, reused by spawn
   std::size_t live_ = 0;
+  std::coroutine_handle<> successor_;  // hand_over_at_end
   std::exception_ptr failure_;
   std::string failed_name_;
   bool stop_requested_ = false;

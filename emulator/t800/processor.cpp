@@ -1,6 +1,7 @@
 #include "emulator/t800/processor.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include "emulator/occam/probe.hpp"
 #include "emulator/t800/cost_table.hpp"
@@ -9,8 +10,8 @@ namespace t800emu::t800 {
 
 namespace {
 constexpr int index_of(Priority p) { return p == Priority::high ? 0 : 1; }
-std::uint32_t cyc(Instr i) { return info(i).cycles; }
-std::uint32_t words(std::uint32_t bytes) { return (bytes + 3) / 4; }
+constexpr std::uint32_t cyc(Instr i) { return info(i).cycles; }
+constexpr std::uint32_t words(std::uint32_t bytes) { return (bytes + 3) / 4; }
 }  // namespace
 
 Processor::Processor(sim::Kernel& k, std::string name, Clock clock, MemoryConfig memory)
@@ -22,8 +23,17 @@ Process& Processor::create(std::string name, Priority pri) {
   return processes_.add(std::make_unique<Process>(std::move(name), pri, *this));
 }
 
+Process& Processor::create(occam::BranchName name, Priority pri) {
+  return processes_.add(std::make_unique<Process>(name, pri, *this));
+}
+
 void Processor::start(Process& p, sim::Task body) {
-  kernel_.spawn(occam::run_process(p, std::move(body)), name_ + ":" + p.name());
+  kernel_.spawn(occam::run_process(p, std::move(body)), &task_name, &p);
+}
+
+std::string Processor::task_name(const void* process) {
+  const auto& p = *static_cast<const Process*>(process);
+  return p.where().name() + ":" + p.name();
 }
 
 Process& Processor::run(std::string name, Priority pri, sim::Task body) {
@@ -70,7 +80,10 @@ void Processor::schedule_burst_end() {
     end = std::min(end, std::max(timeslice_deadline_, kernel_.now()));
   }
   ++burst_epoch_;
-  if (ending_instant_ && burst_end_ == kernel_.now()) return;  // on_instant_end ends it, at once
+  // on_instant_end decides for a burst started while it makes processes ready: one that ends
+  // now it ends at once; with direct switches, it tries any other as a direct switch.
+  burst_deferred_ = ending_instant_ && (direct_switches_ || burst_end_ == kernel_.now());
+  if (burst_deferred_) return;
   kernel_.call_at(end, &on_burst_end, this, 0, sim::Guard{&burst_epoch_, burst_epoch_});
 }
 
@@ -92,7 +105,7 @@ void Processor::on_burst_end(void* self, std::uint64_t) {
     const std::uint64_t left = cpu.clock_.cycles_in(cpu.burst_end_ - now);
     p.busy_cycles -= left;
     p.set_pending(p.pending() + left);
-    p.set_wait_state({occam::WaitState::Kind::ready, {}});
+    p.set_wait_kind(occam::WaitState::Kind::ready);
     cpu.ready_[1].push_back(&p);
     cpu.current_ = nullptr;
     ++cpu.timeslices_;
@@ -112,7 +125,7 @@ void Processor::interrupt_current() {
     lo.busy_cycles -= left;
     lo.set_pending(lo.pending() + left);
   }
-  lo.set_wait_state({occam::WaitState::Kind::ready, {}});
+  lo.set_wait_kind(occam::WaitState::Kind::ready);
   interrupted_ = &lo;
   current_ = nullptr;
   ++preemptions_;
@@ -120,7 +133,7 @@ void Processor::interrupt_current() {
 
 bool Processor::dispatch(Process& p, std::uint64_t latency_cycles, bool resumes_interrupted, bool direct) {
   current_ = &p;
-  p.set_wait_state({occam::WaitState::Kind::running, {}});
+  p.set_wait_kind(occam::WaitState::Kind::running);
   if (probe_ != nullptr) [[unlikely]] report_dispatch(p);
   if (p.priority() == Priority::low && !resumes_interrupted) {
     // The deadline is the second timeslice tick after the process took the CPU from the low
@@ -172,7 +185,7 @@ std::coroutine_handle<> Processor::spend(Process& p, std::coroutine_handle<> h) 
     return switch_to_next();
   }
   if (p.priority() == Priority::low && !ready_[1].empty() && kernel_.now() >= timeslice_deadline_) {
-    p.set_wait_state({occam::WaitState::Kind::ready, {}});
+    p.set_wait_kind(occam::WaitState::Kind::ready);
     ready_[1].push_back(&p);
     current_ = nullptr;
     ++timeslices_;
@@ -208,7 +221,7 @@ std::coroutine_handle<> Processor::block(Process& p, std::coroutine_handle<> h) 
 }
 
 void Processor::make_ready(Process& p) {
-  p.set_wait_state({occam::WaitState::Kind::ready, {}});
+  p.set_wait_kind(occam::WaitState::Kind::ready);
   if (current_ == nullptr) {
     dispatch(p, 0);
     return;
@@ -248,7 +261,9 @@ void Processor::on_instant_end(void* self, std::uint64_t) {
   // make_ready only queues or dispatches: nothing here adds to woken. A process that takes the
   // idle CPU with nothing to spend would resume by an event now, the next to run (ordinary
   // events come before the remaining late ones): it resumes here instead, in the same order,
-  // without the event (schedule_burst_end leaves such a burst to this function).
+  // without the event (schedule_burst_end leaves such a burst to this function). With direct
+  // switches, so does one whose burst ends before anything else happens: this is the event's
+  // last act, so nothing can come between.
   cpu.ending_instant_ = true;
   for (Process* p : woken) {
     const auto kind = p->wait_state().kind;
@@ -259,14 +274,25 @@ void Processor::on_instant_end(void* self, std::uint64_t) {
   }
   cpu.ending_instant_ = false;
   woken.clear();
+  if (!std::exchange(cpu.burst_deferred_, false) || !cpu.in_burst_) return;
   const sim::Time now = cpu.kernel_.now();
-  if (cpu.in_burst_ && cpu.burst_end_ == now) on_burst_end(&cpu, 0);
+  if (cpu.burst_end_ == now) {
+    on_burst_end(&cpu, 0);
+    return;
+  }
+  const bool timesliced = cpu.current_->priority() == Priority::low && !cpu.ready_[1].empty() &&
+                          std::max(cpu.timeslice_deadline_, now) < cpu.burst_end_;
+  if (!timesliced && cpu.kernel_.try_advance(cpu.burst_end_)) {
+    on_burst_end(&cpu, 0);
+    return;
+  }
+  cpu.schedule_burst_end();
 }
 
-void Processor::terminate(Process& p) {
+std::coroutine_handle<> Processor::terminate(Process& p) {
   current_ = nullptr;
   processes_.remove(p);
-  dispatch_next();
+  return switch_to_next();
 }
 
 std::uint32_t Processor::timer(Priority pri) const {
@@ -306,14 +332,17 @@ void Processor::on_wake(void* self, std::uint64_t arg) {
 }
 
 // Instruction sequences for the occam primitives (docs/cost-model.md, "channels, ALT, PAR").
-std::uint32_t Processor::cycles(occam::Operation op, std::uint32_t bytes) const {
+namespace {
+constexpr std::uint32_t operation_cycles(occam::Operation op, std::uint32_t bytes) {
   using occam::Operation;
-  const std::uint32_t setup = cyc(Instr::ldlp) + cyc(Instr::ldl) + cyc(Instr::ldc) + prefix_bytes(bytes);
+  const auto setup = [bytes] {
+    return cyc(Instr::ldlp) + cyc(Instr::ldl) + cyc(Instr::ldc) + static_cast<std::uint32_t>(prefix_bytes(bytes));
+  };
   switch (op) {
     case Operation::output:
       if (bytes == 4) return 2 * cyc(Instr::ldl) + cyc(Instr::outword);
-      return setup + cyc(Instr::out_base) + 2 * words(bytes);
-    case Operation::input: return setup + cyc(Instr::in_base) + 2 * words(bytes);
+      return setup() + cyc(Instr::out_base) + 2 * words(bytes);
+    case Operation::input: return setup() + cyc(Instr::in_base) + 2 * words(bytes);
     case Operation::alt_start: return cyc(Instr::alt);
     case Operation::timer_alt_start: return cyc(Instr::talt);
     case Operation::enable_channel_ready: return cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::enbc_ready);
@@ -335,6 +364,20 @@ std::uint32_t Processor::cycles(occam::Operation op, std::uint32_t bytes) const 
     case Operation::end_process: return cyc(Instr::ldlp) + cyc(Instr::endp);
   }
   return 0;
+}
+
+// The sequences without a message, looked up: they are charged at every ALT, timer and PAR.
+constexpr std::size_t kOperations = static_cast<std::size_t>(occam::Operation::end_process) + 1;
+constexpr auto kOperationCycles = [] {
+  std::array<std::uint32_t, kOperations> t{};
+  for (std::size_t i = 0; i < kOperations; ++i) t[i] = operation_cycles(static_cast<occam::Operation>(i), 0);
+  return t;
+}();
+}  // namespace
+
+std::uint32_t Processor::cycles(occam::Operation op, std::uint32_t bytes) const {
+  if (op == occam::Operation::output || op == occam::Operation::input) return operation_cycles(op, bytes);
+  return kOperationCycles[static_cast<std::size_t>(op)];
 }
 
 }  // namespace t800emu::t800

@@ -8,7 +8,6 @@
 // interrupted low-priority process, databook §1.4).
 #include <coroutine>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +17,7 @@
 #include "emulator/sim/kernel.hpp"
 #include "emulator/t800/clock.hpp"
 #include "emulator/t800/memory.hpp"
+#include "emulator/t800/ready_queue.hpp"
 
 namespace t800emu::t800 {
 
@@ -35,6 +35,7 @@ class Processor final : public occam::Scheduler {
   const MemoryConfig& memory() const { return memory_; }
 
   Process& create(std::string name, Priority pri) override;
+  Process& create(occam::BranchName name, Priority pri) override;
   void start(Process& p, sim::Task body) override;
   // create + start in one.
   Process& run(std::string name, Priority pri, sim::Task body);
@@ -44,7 +45,7 @@ class Processor final : public occam::Scheduler {
   std::coroutine_handle<> block(Process& p, std::coroutine_handle<> h) override;
   void make_ready(Process& p) override;
   void make_ready_after_instant(Process& p) override;
-  void terminate(Process& p) override;
+  std::coroutine_handle<> terminate(Process& p) override;
   std::uint32_t timer(Priority pri) const override;
   sim::Time time_after(Priority pri, std::uint32_t t) const override;
   std::uint32_t cycles(occam::Operation op, std::uint32_t bytes = 0) const override;
@@ -71,6 +72,7 @@ class Processor final : public occam::Scheduler {
   static void on_burst_end(void* self, std::uint64_t);
   static void on_wake(void* self, std::uint64_t arg);
   static void on_instant_end(void* self, std::uint64_t);
+  static std::string task_name(const void* process);  // "cpu:name", for failures
 
   // Each returns whether the burst it started has already ended (a direct switch: the caller
   // resumes the process), which it tries only when `direct` (the caller can transfer to it).
@@ -97,10 +99,11 @@ class Processor final : public occam::Scheduler {
   occam::ProcessTable processes_;
   std::vector<Process*> woken_by_links_;  // at this instant, made ready at its end
   bool ending_instant_ = false;            // on_instant_end is making them ready
+  bool burst_deferred_ = false;            // the current burst's end event is on_instant_end's to schedule
 
   Process* current_ = nullptr;      // holds the CPU (running its code, or spending a burst)
   Process* interrupted_ = nullptr;  // the low-priority process a high one preempted
-  std::deque<Process*> ready_[2];   // [0] high, [1] low
+  ReadyQueue ready_[2];             // [0] high, [1] low
   bool in_burst_ = false;
   bool direct_switches_ = true;
   sim::Time burst_start_, burst_end_;

@@ -183,6 +183,7 @@ Kernel::Outcome Kernel::run(Time limit) {
     if (!e.guard.live()) continue;
     now_ = e.at;
     ++events_processed_;
+    transfers_ = 0;
     {
       struct Phase {
         bool& in_ordinary;

@@ -91,6 +91,16 @@ class Kernel {
     return true;
   }
 
+  // Direct transfers (one coroutine handing over to another by symmetric transfer instead of by
+  // an event, t800::Processor's direct switches) are counted from the event that began them.
+  // Symmetric transfer keeps the stack flat only where the compiler makes it a tail call, which
+  // GCC does when optimising and not at -O0: a chain that could run for ever (a ring of processes
+  // on one CPU with nothing else due) takes an event every kMaxTransfers hand-overs, and so stays
+  // within a bounded stack in every build. The event path gives the same times.
+  static constexpr unsigned kMaxTransfers = 128;
+  bool may_transfer() const { return transfers_ < kMaxTransfers; }
+  void count_transfer() { ++transfers_; }
+
   // Destroys the frame of every top-level task that has not ended (blocked at a deadlock or
   // the time bound), and drops every pending event, as some would resume those frames: the run
   // cannot go on (a later run() finds nothing to do). Calling it again does nothing. ~Kernel
@@ -192,6 +202,7 @@ class Kernel {
   std::coroutine_handle<> successor_;  // hand_over_at_end
   std::exception_ptr failure_;
   std::string failed_name_;
+  unsigned transfers_ = 0;  // direct transfers since the current event began
   bool stop_requested_ = false;
   bool in_ordinary_event_ = false;
 };

@@ -54,10 +54,11 @@ bool Processor::start_burst(Process& p, bool direct) {
   burst_end_ = burst_start_ + clock_.cycles(cycles);
   // A direct switch: the burst runs to its end (no timeslice can cut it) and nothing in the
   // network comes first, so its end event would be the next to run: spend it now instead.
-  if (direct && direct_switches_ && !ending_instant_) {
+  if (direct && direct_switches_ && !ending_instant_ && kernel_.may_transfer()) {
     const bool timesliced = p.priority() == Priority::low && !ready_[1].empty() &&
                             std::max(timeslice_deadline_, burst_start_) < burst_end_;
     if (!timesliced && kernel_.try_advance(burst_end_)) {
+      kernel_.count_transfer();
       account_burst();
       return true;
     }

@@ -492,3 +492,57 @@ TEST_CASE("a periodic high-priority process does not stop the timeslicing of low
   CHECK(runs[1].first == at_us(2 * 1024) + cycles20(1000));
   CHECK(cpu.timeslices() > 0);
 }
+
+namespace {
+using Word = t800emu::occam::Channel<std::int32_t>;
+
+// One stage of a ring: n times input, then output what came in plus one; the first stage
+// starts the ring and does not pass its last input on, so the ring drains and the run ends.
+Task ring_stage(Process& p, Word& in, Word& out, std::int32_t n, bool first) {
+  std::int32_t x = 0;
+  if (first) co_await out.out(p, x);
+  for (std::int32_t i = 0; i < n; ++i) {
+    co_await in.in(p, x);
+    if (!first || i + 1 < n) co_await out.out(p, x + 1);
+  }
+}
+
+struct RingRun {
+  Kernel::Outcome outcome;
+  Time end;
+  std::uint64_t events;
+};
+
+RingRun run_ring(bool direct, std::int32_t rounds) {
+  Kernel k;
+  Processor cpu(k, "cpu", Clock::mhz20());
+  cpu.set_direct_switches(direct);
+  Word c0{"c0"}, c1{"c1"}, c2{"c2"}, c3{"c3"};
+  Word* ring[] = {&c0, &c1, &c2, &c3};
+  for (int i = 0; i < 4; ++i) {
+    Process& p = cpu.create("stage" + std::to_string(i), Priority::high);
+    cpu.start(p, ring_stage(p, *ring[i], *ring[(i + 1) % 4], rounds, i == 0));
+  }
+  const Kernel::Outcome outcome = k.run();
+  return {outcome, k.now(), k.events_processed()};
+}
+}  // namespace
+
+// A ring on one CPU with nothing else due hands the CPU on by direct switches alone; the chain
+// takes an event every Kernel::kMaxTransfers hand-overs, so it runs in a bounded stack even
+// where symmetric transfer is not a tail call (GCC at -O0: the sanitizer build overflows its
+// stack without the bound). Each round is four `in` and four `out` of a word on the one CPU.
+TEST_CASE("a long ring of direct switches runs in a bounded stack, in the reference's time", "[scheduling][direct]") {
+  constexpr std::int32_t kRounds = 50'000;
+  const RingRun direct = run_ring(true, kRounds);
+  const RingRun queued = run_ring(false, kRounds);
+  REQUIRE(direct.outcome == Kernel::Outcome::finished);
+  REQUIRE(queued.outcome == Kernel::Outcome::finished);
+  CHECK(direct.end == queued.end);
+  // 4n outputs (stage 0's first and n - 1 passed on, n from each other stage) meet 4n inputs,
+  // each side paying its instruction, on a CPU that is never idle: 50 ns a cycle.
+  const auto cycles = 4 * static_cast<std::uint64_t>(kRounds) * (costs::in_word() + costs::out_word());
+  CHECK(direct.end.since_start().ps() == static_cast<std::int64_t>(cycles * 50'000));
+  // Nearly all of the ring's switches are direct: about one event per kMaxTransfers of them.
+  CHECK(direct.events < queued.events / 50);
+}

@@ -4,14 +4,17 @@
 // timer of the process that read them) and the exact emulated time; per period the latency from
 // sample to outputs and deadline misses; a hash of every output's bits (so two mappings can be
 // checked to compute the same values); and named metrics. Nothing here knows which controller
-// or program filled it in: the session turns it into a report.
+// or program filled it in: the session turns it into a report. An observer, when set, is also
+// given each period as a row (PeriodRow) as soon as the period ends: `t800emu run --csv`.
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "emulator/program/latency_distribution.hpp"
 #include "emulator/sim/time.hpp"
 
 namespace t800emu::program {
@@ -44,6 +47,28 @@ struct Metric {
   int decimals = 6;
 };
 
+struct ProgramRecord;
+
+// One period as a row: its index (0 = the first), when its sample was taken, its latency
+// (sample to outputs), each level's timer ticks (as the report's level table counts them), and
+// its outputs.
+struct PeriodRow {
+  std::uint64_t period = 0;
+  sim::Time sampled;
+  sim::Duration latency;
+  bool deadline_met = true;
+  std::span<const std::uint32_t> level_ticks;
+  std::span<const double> outputs;
+};
+
+// Watches the periods of a run as they end, in order; it only watches (the report is the same
+// with or without). An exception it throws stops the run as a failing process would.
+class PeriodObserver {
+ public:
+  virtual ~PeriodObserver() = default;
+  virtual void period(const ProgramRecord& record, const PeriodRow& row) = 0;
+};
+
 struct ProgramRecord {
   std::vector<LevelStats> levels;
   std::optional<double> reference_total_us;
@@ -67,6 +92,8 @@ struct ProgramRecord {
   std::uint64_t output_hash = 14695981039346656037ull;
   std::vector<Metric> metrics;
   std::vector<std::string> warnings;  // said in the report, e.g. a period rounded to the timer
+  LatencyDistribution latencies;      // every period's latency, for percentiles and jitter
+  PeriodObserver* observer = nullptr;  // given each period's row when set
 
   void resize_levels(std::size_t n) {
     if (levels.size() < n) levels.resize(n);
@@ -88,6 +115,20 @@ struct ProgramRecord {
     if (latency > latency_worst) latency_worst = latency;
     if (cycle > cycle_worst) cycle_worst = cycle;
     if (period.ps() > 0 && latency > period) ++deadline_misses;
+    latencies.add(latency);
+  }
+  // A period's end as a whole: add_latency, add_outputs, and the row to the observer. The levels
+  // of the period are added before (add_levels), possibly by other processes.
+  template <class F>
+  void end_period(sim::Time sampled, sim::Duration latency, sim::Duration cycle, std::span<const F> values) {
+    const std::uint64_t index = periods;
+    add_latency(latency, cycle);
+    add_outputs<F>(values);
+    if (observer == nullptr) return;
+    PendingRow row = take_pending(index);
+    row.ticks.resize(levels.size());
+    const PeriodRow out{index, sampled, latency, !(period.ps() > 0 && latency > period), row.ticks, last_outputs};
+    observer->period(*this, out);
   }
   template <class F>
   void add_outputs(std::span<const F> values) {
@@ -105,8 +146,37 @@ struct ProgramRecord {
     for (std::size_t l = 0; l + 1 < ticks.size(); ++l) {
       LevelStats& s = levels[first_level + l];
       s.timer_tick_ns = tick_ns;
+      if (observer != nullptr) {  // this level's samples so far = the index of the period it belongs to
+        auto& row = pending(s.samples).ticks;
+        if (row.size() < levels.size()) row.resize(levels.size());
+        row[first_level + l] = ticks[l + 1] - ticks[l];
+      }
       s.add(ticks[l + 1] - ticks[l], at[l + 1] - at[l]);
     }
+  }
+
+ private:
+  // The level ticks of periods not yet ended, from period pending_first_ on (a pipeline's first
+  // stage may be several periods ahead of its last); only kept while an observer watches.
+  struct PendingRow {
+    std::vector<std::uint32_t> ticks;
+  };
+  std::deque<PendingRow> pending_;
+  std::uint64_t pending_first_ = 0;
+  PendingRow& pending(std::uint64_t index) {
+    while (pending_first_ + pending_.size() <= index) pending_.emplace_back();
+    return pending_[index - pending_first_];
+  }
+  PendingRow take_pending(std::uint64_t index) {
+    (void)pending(index);
+    while (pending_first_ < index) {  // periods that ended without a row cannot come back
+      pending_.pop_front();
+      ++pending_first_;
+    }
+    PendingRow row = std::move(pending_.front());
+    pending_.pop_front();
+    ++pending_first_;
+    return row;
   }
 };
 

@@ -12,15 +12,26 @@ std::string diff_text(double emulated, std::optional<double> paper) {
   const double d = emulated - *paper;
   return fmt::format("{:+.1f} us ({:+.1f}%)", d, 100.0 * d / *paper);
 }
+
+// The busiest of a list (the first of equals), for the brief report.
+template <class T>
+const T* busiest(const std::vector<T>& items) {
+  const T* best = nullptr;
+  for (const auto& i : items) {
+    if (best == nullptr || i.busy_share > best->busy_share) best = &i;
+  }
+  return best;
+}
 }  // namespace
 
-std::string format_text(const RunSummary& s) {
+std::string format_text(const RunSummary& s, Detail detail) {
+  const bool brief = detail == Detail::brief;
   std::string out;
   auto line = [&out](const std::string& l) { out += l + "\n"; };
   line(fmt::format("t800emu {} - topology {} - program {}{}", s.version, s.topology, s.program,
                    s.description.empty() ? "" : " (" + s.description + ")"));
-  for (const auto& p : s.processors) {
-    line(fmt::format("  processor {}: {}, {}", p.name, p.type, p.memory));
+  if (!brief) {
+    for (const auto& p : s.processors) line(fmt::format("  processor {}: {}, {}", p.name, p.type, p.memory));
   }
   if (s.periodic) line(fmt::format("  {} periods of {:.0f} us, {:.3f} s emulated", s.periods, s.period_us, s.emulated_s));
   else line(fmt::format("  {:.6f} s emulated", s.emulated_s));
@@ -47,14 +58,28 @@ std::string format_text(const RunSummary& s) {
     line(fmt::format("deadline {:.0f} us: met {}/{}, missed {}; latency sample->{} worst {:.3f} us, mean {:.3f} us",
                      s.period_us, s.periods - s.deadline_misses, s.periods, s.deadline_misses, s.hash_name, s.latency_worst_us,
                      s.latency_mean_us));
+    line(fmt::format("latency sample->{}: min {:.3f} us, p50 {:.3f} us, p99 {:.3f} us, max {:.3f} us, jitter {:.3f} us (max - min){}",
+                     s.hash_name, s.latency_min_us, s.latency_p50_us, s.latency_p99_us, s.latency_worst_us, s.latency_jitter_us,
+                     s.latency_resolution_ps > 1 ? fmt::format("; percentiles to within {} ps", s.latency_resolution_ps) : ""));
     line(fmt::format("throughput: the network could sustain {:.0f} periods/s", s.throughput_per_s));
   }
-  for (const auto& p : s.processors) {
-    line(fmt::format("processor {}: busy {:.2f}% (high priority {:.2f}%), idle {:.2f}%, preemptions {}, timeslices {}", p.name,
-                     100 * p.busy_share, 100 * p.busy_high_share, 100 * (1 - p.busy_share), p.preemptions, p.timeslices));
-  }
-  for (const auto& l : s.links) {
-    line(fmt::format("link {} at {} Mbit/s: {} bytes, busy {:.2f}%", l.name, l.mbit_per_s, l.bytes, 100 * l.busy_share));
+  if (brief) {
+    if (const auto* p = busiest(s.processors)) {
+      line(fmt::format("processors: {}, busiest {} busy {:.2f}% (--brief: no line per processor)", s.processors.size(), p->name,
+                       100 * p->busy_share));
+    }
+    if (const auto* l = busiest(s.links)) {
+      line(fmt::format("links: {} directions, busiest {} busy {:.2f}% (--brief: no line per link)", s.links.size(), l->name,
+                       100 * l->busy_share));
+    }
+  } else {
+    for (const auto& p : s.processors) {
+      line(fmt::format("processor {}: busy {:.2f}% (high priority {:.2f}%), idle {:.2f}%, preemptions {}, timeslices {}", p.name,
+                       100 * p.busy_share, 100 * p.busy_high_share, 100 * (1 - p.busy_share), p.preemptions, p.timeslices));
+    }
+    for (const auto& l : s.links) {
+      line(fmt::format("link {} at {} Mbit/s: {} bytes, busy {:.2f}%", l.name, l.mbit_per_s, l.bytes, 100 * l.busy_share));
+    }
   }
   if (!s.links.empty()) {
     line(fmt::format("communication {:.1f}% / computation {:.1f}% of the busy time of links and processors",
@@ -74,7 +99,7 @@ std::string format_text(const RunSummary& s) {
   return out;
 }
 
-std::string format_json(const RunSummary& s) {
+std::string format_json(const RunSummary& s, Detail detail) {
   nlohmann::ordered_json j;
   j["version"] = s.version;
   j["topology"] = s.topology;
@@ -101,17 +126,28 @@ std::string format_json(const RunSummary& s) {
   j[s.reference_name + "_total_us"] = s.reference_total_us ? nlohmann::ordered_json(*s.reference_total_us) : nlohmann::ordered_json(nullptr);
   j["latency_us"] = s.latency_worst_us;
   j["latency_mean_us"] = s.latency_mean_us;
+  j["latency_min_us"] = s.latency_min_us;
+  j["latency_p50_us"] = s.latency_p50_us;
+  j["latency_p99_us"] = s.latency_p99_us;
+  j["latency_max_us"] = s.latency_worst_us;
+  j["latency_jitter_us"] = s.latency_jitter_us;
+  j["latency_resolution_ps"] = s.latency_resolution_ps;
   j["throughput_per_s"] = s.throughput_per_s;
   j["deadline_misses"] = s.deadline_misses;
-  auto& procs = j["processors"] = nlohmann::ordered_json::array();
-  for (const auto& p : s.processors) {
-    procs.push_back({{"name", p.name}, {"type", p.type}, {"memory", p.memory}, {"busy_share", p.busy_share},
-                     {"busy_high_share", p.busy_high_share}, {"preemptions", p.preemptions},
-                     {"timeslices", p.timeslices}});
-  }
-  auto& links = j["links"] = nlohmann::ordered_json::array();
-  for (const auto& l : s.links) {
-    links.push_back({{"name", l.name}, {"mbit_per_s", l.mbit_per_s}, {"bytes", l.bytes}, {"busy_share", l.busy_share}});
+  if (detail == Detail::brief) {  // counts instead of an entry each
+    j["processor_count"] = s.processors.size();
+    j["link_count"] = s.links.size();
+  } else {
+    auto& procs = j["processors"] = nlohmann::ordered_json::array();
+    for (const auto& p : s.processors) {
+      procs.push_back({{"name", p.name}, {"type", p.type}, {"memory", p.memory}, {"busy_share", p.busy_share},
+                       {"busy_high_share", p.busy_high_share}, {"preemptions", p.preemptions},
+                       {"timeslices", p.timeslices}});
+    }
+    auto& links = j["links"] = nlohmann::ordered_json::array();
+    for (const auto& l : s.links) {
+      links.push_back({{"name", l.name}, {"mbit_per_s", l.mbit_per_s}, {"bytes", l.bytes}, {"busy_share", l.busy_share}});
+    }
   }
   j["communication_share"] = s.communication_share;
   j["emulated_s"] = s.emulated_s;

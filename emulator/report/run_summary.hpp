@@ -60,6 +60,11 @@ struct RunSummary {
   double total_timer_us = 0, total_exact_us = 0;
   std::optional<double> reference_total_us;
   double latency_worst_us = 0, latency_mean_us = 0;
+  // Over the periods: the least latency, the nearest-rank percentiles, and the jitter, peak to
+  // peak (worst - least); percentiles are exact while latency_resolution_ps is 1 (see
+  // program::LatencyDistribution), else upper bounds to within that many ps.
+  double latency_min_us = 0, latency_p50_us = 0, latency_p99_us = 0, latency_jitter_us = 0;
+  std::int64_t latency_resolution_ps = 1;
   double throughput_per_s = 0;  // periods per second the network could sustain
   std::uint64_t deadline_misses = 0;
   std::vector<ProcessorSummary> processors;
@@ -78,7 +83,11 @@ struct RunSummary {
   std::vector<MetricSummary> metrics;
 };
 
-std::string format_text(const RunSummary& s);
-std::string format_json(const RunSummary& s);
+// How much a report says: everything, or (brief, for large networks) the summary without a line
+// or entry per processor and per link.
+enum class Detail { full, brief };
+
+std::string format_text(const RunSummary& s, Detail detail = Detail::full);
+std::string format_json(const RunSummary& s, Detail detail = Detail::full);
 
 }  // namespace t800emu::report

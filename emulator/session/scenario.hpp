@@ -13,6 +13,7 @@
 #include "emulator/occam/probe.hpp"
 #include "emulator/program/parameter.hpp"
 #include "emulator/program/precedence_graph.hpp"
+#include "emulator/program/program_record.hpp"
 #include "emulator/report/run_summary.hpp"
 #include "emulator/session/registry.hpp"
 
@@ -41,6 +42,8 @@ struct Scenario {
   // waits for an event, as the reference the differential tests compare against. The same
   // report, slower.
   bool queued_switches = false;
+  // Given each period's row as it ends (`t800emu run --csv`); off when null. It only watches.
+  program::PeriodObserver* period_observer = nullptr;
 };
 
 // The emulated program failed: deadlock, a process threw, the time bound was reached.
@@ -74,6 +77,8 @@ class Session {
   const program::ProgramRecord& record() const;
   net::Network& network();
   double period_s() const;
+  std::uint64_t periods() const;  // the periods the run is to emulate
+  sim::Time time_bound() const;    // advance() never goes past it (max.time.s)
 
  private:
   struct State;

@@ -129,6 +129,11 @@ report::RunSummary summarise(const net::Topology& topology, const Resolved& s, n
   r.reference_total_us = record.reference_total_us;
   r.latency_worst_us = record.latency_worst.as_us();
   r.latency_mean_us = record.latency_sum.as_us() / n;
+  r.latency_min_us = record.latencies.min().as_us();
+  r.latency_p50_us = record.latencies.percentile(50).as_us();
+  r.latency_p99_us = record.latencies.percentile(99).as_us();
+  r.latency_jitter_us = record.latencies.jitter().as_us();
+  r.latency_resolution_ps = record.latencies.resolution_ps();
   r.throughput_per_s = record.cycle_worst.ps() > 0 ? 1.0 / record.cycle_worst.as_s() : 0;
   r.deadline_misses = record.deadline_misses;
   const sim::Duration elapsed = network.kernel().now().since_start();
@@ -197,6 +202,7 @@ struct Session::State {
   sim::Time bound;
   State(const Registry& registry, const Scenario& sc) : s(resolve(registry, sc)), scenario(sc), network(scenario.topology) {
     if (scenario.probe != nullptr) network.set_probe(scenario.probe);  // before any process exists
+    record.observer = scenario.period_observer;
     if (sc.queued_switches) {
       for (const auto& cpu : network.processors()) cpu->set_direct_switches(false);
     }
@@ -216,6 +222,8 @@ Session::~Session() = default;
 const program::ProgramRecord& Session::record() const { return state_->record; }
 net::Network& Session::network() { return state_->network; }
 double Session::period_s() const { return state_->s.period_s; }
+std::uint64_t Session::periods() const { return state_->s.periods; }
+sim::Time Session::time_bound() const { return state_->bound; }
 
 sim::Kernel::Outcome Session::advance(sim::Time limit) {
   net::Network& network = state_->network;

@@ -65,8 +65,8 @@ sim::Task period_process(occam::Process& p, MappingSetup s, program::ControllerI
     record.add_levels(t, at, timer.tick_ns);
     // The throughput is bound by the periods that another follows (the last one's loop exit
     // starts nothing), unless there is only one.
-    record.add_latency(latency, more || s.periods == 1 ? p.now() - sampled : sim::Duration{});
-    record.add_outputs<F>(std::span<const F>(out.data(), shape.outputs.size()));
+    record.end_period<F>(sampled, latency, more || s.periods == 1 ? p.now() - sampled : sim::Duration{},
+                         std::span<const F>(out.data(), shape.outputs.size()));
   }
 }
 

@@ -107,10 +107,9 @@ sim::Task stage_process(occam::Process& p, Stage s, ValueChannel<F>* input, Valu
     } else {
       for (std::size_t i = 0; i < shape.outputs.size(); ++i) message[i] = c->value(shape.outputs[i]);
       co_await output->out(p, message);
-      const sim::Duration latency = p.now() - clock.sampled.front();
+      const sim::Time sampled = clock.sampled.front();
       clock.sampled.pop_front();
-      record.add_latency(latency, sim::Duration{});
-      record.add_outputs<F>(std::span<const F>(message.data(), shape.outputs.size()));
+      record.end_period<F>(sampled, p.now() - sampled, sim::Duration{}, std::span<const F>(message.data(), shape.outputs.size()));
     }
     if (s.first) c->shift_history();
     loop.end_iteration();

@@ -13,7 +13,8 @@ add_executable(core_tests
   timer_tests.cpp
   frame_lifetime_tests.cpp
   instant_memory_tests.cpp
-  error_kind_tests.cpp)
+  error_kind_tests.cpp
+  latency_distribution_tests.cpp)
 target_link_libraries(core_tests PRIVATE t800emu_net Catch2::Catch2)
 # Named "core.<test case>" so that `ctest -R core` selects this suite.
 catch_discover_tests(core_tests TEST_PREFIX "core.")

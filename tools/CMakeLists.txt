@@ -3,8 +3,10 @@ file(READ ${PROJECT_SOURCE_DIR}/topologies/single.top T800EMU_SINGLE_TOP)
 configure_file(app/default_topology.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_topology.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/topologies/single.top)
 
-# The command line's own pieces: the embedded default topology.
-add_library(t800emu_app STATIC ${CMAKE_CURRENT_BINARY_DIR}/default_topology.cpp)
+# The command line's own pieces: the embedded default topology, files written whole, the
+# per-period CSV and the progress line.
+add_library(t800emu_app STATIC ${CMAKE_CURRENT_BINARY_DIR}/default_topology.cpp app/atomic_file.cpp app/period_csv.cpp
+                               app/progress.cpp)
 target_link_libraries(t800emu_app PUBLIC t800emu_kernels t800emu_session)
 
 add_executable(t800emu t800emu.cpp)

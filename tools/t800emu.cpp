@@ -3,6 +3,7 @@
 // process failed, time bound reached), 2 usage or input error, 3 internal error (a bug).
 #include <charconv>
 #include <cmath>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
@@ -14,6 +15,8 @@
 #include <string_view>
 #include <vector>
 
+#include <unistd.h>
+
 #include <boost/program_options.hpp>
 #include <fmt/format.h>
 
@@ -24,7 +27,10 @@
 #include "emulator/program/precedence_graph.hpp"
 #include "emulator/session/scenario.hpp"
 #include "occam_kernels/programs/shipped.hpp"
+#include "tools/app/atomic_file.hpp"
 #include "tools/app/default_topology.hpp"
+#include "tools/app/period_csv.hpp"
+#include "tools/app/progress.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -62,32 +68,29 @@ Any parameter of the program or its controller (t800emu kernels lists them) can 
 
 // Writes the whole text to path, or nothing: a temporary file in the same folder, then rename.
 bool write_whole(const std::string& path, const std::string& text, std::string& error) {
-  const std::filesystem::path target(path);
-  std::filesystem::path tmp = target;
-  tmp += ".t800emu-tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = fmt::format("cannot write {}: cannot create {}", path, tmp.string());
-      return false;
-    }
-    out << text;
-    out.flush();
-    if (!out) {
-      error = fmt::format("cannot write {}", path);
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      return false;
-    }
+  app::AtomicFile file;
+  if (!file.open(path, error)) return false;
+  file.write(text);
+  return file.commit(error);
+}
+
+// Runs a session to its report; on a terminal, with a progress line while it runs (stepped by
+// Session::advance: the same events, so the same report).
+report::RunSummary run_with_progress(session::Session& run, bool progress) {
+  if (!progress || run.period_s() <= 0) return run.finish();
+  app::ProgressLine line(stderr, run.periods());
+  const auto period_ps = static_cast<std::int64_t>(run.period_s() * 1e12);
+  std::int64_t step_periods = 16;  // grown while a step takes little wall time
+  sim::Time at = run.network().kernel().now();
+  for (;;) {
+    const auto wall = std::chrono::steady_clock::now();
+    at = at + sim::Duration::ps(step_periods * period_ps);
+    if (run.advance(at) != sim::Kernel::Outcome::time_limit || at >= run.time_bound()) break;
+    line.update(run.record().periods);
+    if (std::chrono::steady_clock::now() - wall < std::chrono::milliseconds(20) && step_periods < (1 << 20)) step_periods *= 2;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    error = fmt::format("cannot write {}: {}", path, ec.message());
-    std::filesystem::remove(tmp, ec);
-    return false;
-  }
-  return true;
+  line.clear();
+  return run.finish();  // the outcome (deadlock, time bound) and the report
 }
 
 // Option values are read as text and checked here, so that a message names the value as the
@@ -210,6 +213,8 @@ int main(int argc, char** argv) {
       ("param", po::value<std::vector<std::string>>(), "NAME=VALUE: set a program or controller parameter (repeatable)")
       ("format", po::value<std::string>()->default_value("text"), "text or json (graph: also dot)")
       ("output,o", po::value<std::string>(), "write the report to this file (whole or not at all)")
+      ("csv", po::value<std::string>(), "run: write one row a period to this CSV file (whole or not at all)")
+      ("brief", "run: the summary without a line per processor and per link (for large networks)")
       ("max-time", po::value<std::string>(), "stop the emulation at this many emulated seconds");
   po::options_description hidden;
   hidden.add_options()("words", po::value<std::vector<std::string>>(), "command and topology");
@@ -252,6 +257,12 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "t800emu: error: --format '{}' is not known (expected text or json{})\n", format,
                command == "graph" ? " or dot" : "");
     return kUsageError;
+  }
+  for (const char* option : {"csv", "brief"}) {
+    if (vm.count(option) && command != "run") {
+      fmt::print(stderr, "t800emu: error: --{} is an option of run, not of {}\n", option, command);
+      return kUsageError;
+    }
   }
   session::Registry registry;
   kernels::register_shipped(registry);
@@ -332,7 +343,7 @@ int main(int argc, char** argv) {
       } else {
         net::Topology topology = words.empty() ? net::parse_topology(app::default_topology_text(), app::kDefaultTopologyName)
                                                : net::load_topology(words[0]);
-        const session::Scenario scenario{std::move(topology), settings};
+        session::Scenario scenario{std::move(topology), settings};
         if (command == "graph") {
           const auto g = session::graph(registry, scenario);
           text = program::format_graph(g.shape, g.graph,
@@ -341,8 +352,27 @@ int main(int argc, char** argv) {
                                                          : program::GraphFormat::text,
                                        g.grade);
         } else {
-          const report::RunSummary summary = session::run(registry, scenario);
-          text = format == "json" ? report::format_json(summary) : report::format_text(summary);
+          // The CSV's file is created before the run, so a missing folder costs no emulation.
+          app::AtomicFile csv_file;
+          app::PeriodCsv csv(csv_file);
+          if (vm.count("csv")) {
+            if (!csv_file.open(vm["csv"].as<std::string>(), error)) {
+              fmt::print(stderr, "t800emu: error: {}\n", error);
+              return kUsageError;
+            }
+            scenario.period_observer = &csv;
+          }
+          session::Session run(registry, scenario);
+          const report::RunSummary summary = run_with_progress(run, isatty(STDERR_FILENO) == 1);
+          if (vm.count("csv")) {
+            csv.finish(run.record());
+            if (!csv_file.commit(error)) {
+              fmt::print(stderr, "t800emu: error: {}\n", error);
+              return kUsageError;
+            }
+          }
+          const auto detail = vm.count("brief") ? report::Detail::brief : report::Detail::full;
+          text = format == "json" ? report::format_json(summary, detail) : report::format_text(summary, detail);
         }
       }
     } catch (const net::TopologyError& e) {

@@ -34,6 +34,18 @@ cli_test(max_time_0 2 -e "--max-time" -- ${T800EMU_BIN} --max-time 0)
 cli_test(costs_with_argument 2 -e "costs takes no arguments" -- ${T800EMU_BIN} costs ${SINGLE_TOP})
 cli_test(two_topologies 2 -e "one topology file, got 2" -- ${T800EMU_BIN} run ${SINGLE_TOP} ${SINGLE_TOP})
 
+# --csv and --brief (the CSV's contents: cli_tests)
+cli_test(csv_missing_folder 2 -e "cannot write .*/no_such_folder/p\\.csv: no folder .*/no_such_folder$" -n --
+         ${T800EMU_BIN} --periods 5 --csv ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder/p.csv)
+cli_test(brief 0 -o "^processors: 1, busiest cpu busy" -- ${T800EMU_BIN} --periods 5 --brief)
+# The progress line, on a terminal only: `script` gives the run one (util-linux). A pipe or a file
+# sees none (cli_tests).
+find_program(SCRIPT_COMMAND script)
+if(SCRIPT_COMMAND)
+  cli_test(progress_on_a_terminal 0 -o "t800emu: [0-9]+/15000 periods \\([0-9]+%\\), [0-9]+ periods/s, [0-9]+ s left"
+           -- ${SCRIPT_COMMAND} -qec "${T800EMU_BIN} run ${PROJECT_SOURCE_DIR}/topologies/farm7.top --periods 15000 --brief" /dev/null)
+endif()
+
 # emulation errors: exit 1 (the time bound ends a 1000-period run after 0.5 ms emulated)
 cli_test(time_bound 1 -e "time bound" -- ${T800EMU_BIN} --max-time 0.0005)
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -213,4 +214,218 @@ TEST_CASE("CLI --periods -1: exit 2, and the message names -1", "[cli]") {
   CHECK(r.code == 2);
   CHECK(r.out.empty());
   CHECK(r.err == "t800emu: error: --periods -1 is out of range (expected 1 .. 100000000)\n");
+}
+
+// --csv: one row a period, agreeing with the report of the same run; the percentiles are
+// computed here from the CSV's latencies, independently of the emulator's LatencyDistribution.
+namespace {
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::size_t column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    REQUIRE(it != header.end());
+    return static_cast<std::size_t>(it - header.begin());
+  }
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (char c : line) {
+    if (c == ',') out.emplace_back();
+    else out.back() += c;
+  }
+  return out;
+}
+
+Csv parse_csv(const std::string& text) {
+  Csv csv;
+  std::istringstream in(text);
+  std::string line;
+  REQUIRE(std::getline(in, line));
+  csv.header = split(line);
+  while (std::getline(in, line)) {
+    csv.rows.push_back(split(line));
+    REQUIRE(csv.rows.back().size() == csv.header.size());
+  }
+  return csv;
+}
+
+// "140.450000" (us, six decimals) as whole picoseconds, so that sums and comparisons are exact.
+std::int64_t us_to_ps(const std::string& text) {
+  const auto dot = text.find('.');
+  REQUIRE(dot != std::string::npos);
+  REQUIRE(text.size() - dot - 1 == 6);
+  return std::stoll(text.substr(0, dot)) * 1'000'000 + std::stoll(text.substr(dot + 1));
+}
+
+std::string fmt_level(std::size_t l) { return "level_" + std::to_string(l + 1) + "_ticks"; }
+
+// Nearest rank: the smallest value that at least p % of the values do not exceed.
+std::int64_t nearest_rank(std::vector<std::int64_t> sorted, int percent) {
+  std::sort(sorted.begin(), sorted.end());
+  const auto n = static_cast<double>(sorted.size());
+  const auto rank = static_cast<std::size_t>(std::ceil(percent / 100.0 * n - 1e-9));
+  return sorted[std::max<std::size_t>(rank, 1) - 1];
+}
+
+void check_csv_against_report(const std::vector<std::string>& args, std::uint64_t periods) {
+  const TempDir dir;
+  const fs::path file = dir.path / "periods.csv";
+  std::vector<std::string> with_csv = args;
+  for (const char* a : {"--format", "json", "--csv"}) with_csv.push_back(a);
+  with_csv.push_back(file.string());
+  const json j = parse_report(run(with_csv));
+  const Csv csv = parse_csv(read_file(file));
+  REQUIRE(csv.rows.size() == periods);
+  REQUIRE(j["periods"].get<std::uint64_t>() == periods);
+
+  const std::size_t latency = csv.column("latency_us"), met = csv.column("deadline_met"), start = csv.column("start_us");
+  std::vector<std::int64_t> latencies;
+  std::int64_t sum = 0;
+  std::uint64_t missed = 0;
+  std::int64_t previous_start = -1;
+  for (std::size_t k = 0; k < csv.rows.size(); ++k) {
+    const auto& row = csv.rows[k];
+    CHECK(row[0] == std::to_string(k));
+    const std::int64_t ps = us_to_ps(row[latency]);
+    latencies.push_back(ps);
+    sum += ps;
+    CHECK((row[met] == "0" || row[met] == "1"));
+    if (row[met] == "0") ++missed;
+    CHECK((ps > static_cast<std::int64_t>(j["period_us"].get<double>() * 1e6)) == (row[met] == "0"));
+    const std::int64_t s = us_to_ps(row[start]);
+    CHECK(s > previous_start);  // one row a period, in order
+    previous_start = s;
+  }
+  const auto [lo, hi] = std::minmax_element(latencies.begin(), latencies.end());
+  CHECK(j["latency_us"].get<double>() == Approx(*hi / 1e6).epsilon(1e-12));
+  CHECK(j["latency_max_us"].get<double>() == Approx(*hi / 1e6).epsilon(1e-12));
+  CHECK(j["latency_min_us"].get<double>() == Approx(*lo / 1e6).epsilon(1e-12));
+  CHECK(j["latency_jitter_us"].get<double>() == Approx((*hi - *lo) / 1e6).margin(1e-9));
+  CHECK(j["latency_mean_us"].get<double>() == Approx(static_cast<double>(sum) / 1e6 / static_cast<double>(periods)).epsilon(1e-12));
+  CHECK(j["latency_p50_us"].get<double>() == Approx(nearest_rank(latencies, 50) / 1e6).epsilon(1e-12));
+  CHECK(j["latency_p99_us"].get<double>() == Approx(nearest_rank(latencies, 99) / 1e6).epsilon(1e-12));
+  CHECK(j["latency_resolution_ps"] == 1);
+  CHECK(j["deadline_misses"].get<std::uint64_t>() == missed);
+
+  // Per level: the ticks' range and mean are those of the report's level table.
+  REQUIRE(j["levels"].size() == 4);
+  for (std::size_t l = 0; l < 4; ++l) {
+    CAPTURE(l);
+    const std::size_t c = csv.column(fmt_level(l));
+    std::uint64_t tick_sum = 0, tick_min = UINT64_MAX, tick_max = 0;
+    for (const auto& row : csv.rows) {
+      const std::uint64_t t = std::stoull(row[c]);
+      tick_sum += t;
+      tick_min = std::min(tick_min, t);
+      tick_max = std::max(tick_max, t);
+    }
+    CHECK(j["levels"][l]["ticks_min"].get<std::uint64_t>() == tick_min);
+    CHECK(j["levels"][l]["ticks_max"].get<std::uint64_t>() == tick_max);
+    // Timer 0 ticks are microseconds.
+    CHECK(j["levels"][l]["emulated_us"].get<double>() == Approx(static_cast<double>(tick_sum) / static_cast<double>(periods)));
+  }
+  // The last row's outputs are the report's last torques.
+  const auto& last = csv.rows.back();
+  CHECK(std::stod(last[csv.column("tau1")]) == j["torques"][0].get<double>());
+  CHECK(std::stod(last[csv.column("tau2")]) == j["torques"][1].get<double>());
+}
+
+}  // namespace
+
+TEST_CASE("CLI --csv: one row a period, and the report's latencies, deadlines and levels agree with it", "[cli][csv]") {
+  SECTION("the case study") { check_csv_against_report({"--periods", "200"}, 200); }
+  // A pipeline's first stage reads its level several periods before the last stage ends one.
+  SECTION("a pipeline kept behind its period (latencies vary, every deadline missed)") {
+    check_csv_against_report({"run", std::string(T800EMU_TOPOLOGY_DIR) + "/pipeline4.top", "--periods", "300", "--param", "period.us=150"}, 300);
+  }
+  SECTION("a farm") { check_csv_against_report({"run", std::string(T800EMU_TOPOLOGY_DIR) + "/farm3.top", "--periods", "50"}, 50); }
+}
+
+TEST_CASE("CLI --csv: the header names every column, and the same run writes the same bytes", "[cli][csv]") {
+  const TempDir dir;
+  const fs::path a = dir.path / "a.csv", b = dir.path / "b.csv";
+  REQUIRE(run({"--periods", "30", "--csv", a.string()}).code == 0);
+  REQUIRE(run({"--periods", "30", "--csv", b.string()}).code == 0);
+  const std::string text = read_file(a);
+  CHECK(text == read_file(b));
+  CHECK(text.substr(0, text.find('\n')) ==
+        "period,start_us,latency_us,level_1_ticks,level_2_ticks,level_3_ticks,level_4_ticks,deadline_met,tau1,tau2");
+  // The case study's first sample is taken one period after the timer is first read (at 1 us):
+  // the level ticks and latency are those of README's table (104, 19, 10, 4; 140.450 us).
+  CHECK(text.find("\n0,1001.000000,140.450000,104,19,10,4,1,") != std::string::npos);
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir.path)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  CHECK(names == std::vector<std::string>{"a.csv", "b.csv"});  // no temporary left
+}
+
+TEST_CASE("CLI --csv into a missing folder: exit 2 naming the reason, before any emulation", "[cli][csv]") {
+  const TempDir dir;
+  const fs::path file = dir.path / "no" / "periods.csv";
+  const Result r = run({"--periods", "5", "--csv", file.string()});
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err == "t800emu: error: cannot write " + file.string() + ": no folder " + (dir.path / "no").string() + "\n");
+  CHECK_FALSE(fs::exists(dir.path / "no"));
+}
+
+TEST_CASE("CLI --csv of a run that fails: exit 1 and no file, nor a temporary", "[cli][csv]") {
+  const TempDir dir;
+  const fs::path file = dir.path / "periods.csv";
+  const Result r = run({"--periods", "1000", "--max-time", "0.5", "--csv", file.string()});
+  CHECK(r.code == 1);
+  CHECK(fs::is_empty(dir.path));
+}
+
+TEST_CASE("CLI --csv and --brief are options of run only", "[cli][csv]") {
+  const Result r = run({"compare", kSingleTop, kSingleTop, "--brief"});
+  CHECK(r.code == 2);
+  CHECK(r.err == "t800emu: error: --brief is an option of run, not of compare\n");
+}
+
+TEST_CASE("CLI --brief: the summary without a line per processor or per link", "[cli][brief]") {
+  const std::string farm = std::string(T800EMU_TOPOLOGY_DIR) + "/farm7.top";
+  const Result full = run({"run", farm, "--periods", "20"});
+  const Result brief = run({"run", farm, "--periods", "20", "--brief"});
+  REQUIRE(full.code == 0);
+  REQUIRE(brief.code == 0);
+  const auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+  };
+  const auto starts = [](const std::string& l, const char* prefix) { return l.rfind(prefix, 0) == 0; };
+  std::size_t full_per_item = 0;
+  std::vector<std::string> kept;
+  for (const auto& l : lines(full.out)) {
+    if (starts(l, "processor ") || starts(l, "link ") || starts(l, "  processor ")) ++full_per_item;
+    else kept.push_back(l);
+  }
+  CHECK(full_per_item == 8 + 8 + 14);  // 8 processors, each twice; 7 bidirectional links, 14 directions
+  std::vector<std::string> brief_lines;
+  for (const auto& l : lines(brief.out)) {
+    CHECK_FALSE((starts(l, "processor ") || starts(l, "link ") || starts(l, "  processor ")));
+    if (!starts(l, "processors: ") && !starts(l, "links: ")) brief_lines.push_back(l);
+  }
+  CHECK(brief_lines == kept);  // everything else is the same
+  CHECK(brief.out.find("\nprocessors: 8, busiest ") != std::string::npos);
+  CHECK(brief.out.find("\nlinks: 14 directions, busiest ") != std::string::npos);
+
+  const json j = parse_report(run({"run", farm, "--periods", "20", "--brief", "--format", "json"}));
+  CHECK_FALSE(j.contains("processors"));
+  CHECK_FALSE(j.contains("links"));
+  CHECK(j["processor_count"] == 8);
+  CHECK(j["link_count"] == 14);
+}
+
+// The progress line is for a person at a terminal; a pipe or a file (as here) sees nothing, even
+// for a run long enough (more than its first second) to show one.
+TEST_CASE("CLI: no progress line when stderr is not a terminal", "[cli][progress]") {
+  const Result r = run({"run", std::string(T800EMU_TOPOLOGY_DIR) + "/farm7.top", "--periods", "6000", "--brief"});
+  CHECK(r.code == 0);
+  CHECK(r.err.empty());
 }

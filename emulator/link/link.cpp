@@ -144,8 +144,11 @@ void Link::record(Side from, PacketEvent::Kind kind, std::uint32_t byte, std::ui
 // A packet that has just ended (at end; its length follows from its kind).
 void Link::report(Side from, occam::LinkPacket::Kind kind, std::uint32_t byte, std::uint64_t message,
                   sim::Time end) const {
-  const sim::Duration length = kind == occam::LinkPacket::Kind::data ? data_time_ : ack_time_;
-  probe_->packet(name_, occam::LinkPacket{kind, static_cast<std::uint8_t>(index(from)), byte, message, end - length, end});
+  const bool data = kind == occam::LinkPacket::Kind::data;
+  const sim::Duration length = data ? data_time_ : ack_time_;
+  // A data packet's byte is in its receiver's slot from its start to past its end.
+  const std::uint8_t value = data ? receivers_[index(from)].value : 0;
+  probe_->packet(name_, occam::LinkPacket{kind, static_cast<std::uint8_t>(index(from)), byte, message, end - length, end, value});
 }
 
 // The packets of the run's bytes before byte first + k, which skip_to completes in closed form,
@@ -158,7 +161,9 @@ void Link::report_run(std::uint32_t k) const {
     const sim::Time ds = run_.start + run_.step * j;
     const sim::Time as = ds + ack_delay_;
     probe_->packet(name_, occam::LinkPacket{occam::LinkPacket::Kind::ack, from, run_.first + j, message, as, as + ack_time_});
-    probe_->packet(name_, occam::LinkPacket{occam::LinkPacket::Kind::data, from, run_.first + j, message, ds, ds + data_time_});
+    // The sender's bytes stay where they are until its last ack, after the run.
+    const auto value = static_cast<std::uint8_t>(senders_[index(run_.from)].src[run_.first + j]);
+    probe_->packet(name_, occam::LinkPacket{occam::LinkPacket::Kind::data, from, run_.first + j, message, ds, ds + data_time_, value});
   }
 }
 

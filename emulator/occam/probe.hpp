@@ -27,6 +27,7 @@ struct LinkPacket {
   std::uint32_t byte;     // the byte's index in its message
   std::uint64_t message;  // 0 for the first message sent from `from`, 1 for the next, ...
   sim::Time start, end;
+  std::uint8_t value = 0;  // a data packet's byte as sent (for bit-level traces); 0 for an ack
   bool operator==(const LinkPacket&) const = default;
 };
 

@@ -300,6 +300,12 @@ std::vector<occam::LinkPacket> packets_in(const std::vector<PacketEvent>& trace)
   return out;
 }
 
+// The trace has no byte values: compare the rest.
+std::vector<occam::LinkPacket> without_values(std::vector<occam::LinkPacket> v) {
+  for (auto& p : v) p.value = 0;
+  return v;
+}
+
 std::vector<occam::LinkPacket> in_canonical_order(std::vector<occam::LinkPacket> v) {
   std::sort(v.begin(), v.end(), [](const occam::LinkPacket& x, const occam::LinkPacket& y) {
     return std::tie(x.end, x.start, x.kind, x.from, x.message, x.byte) < std::tie(y.end, y.start, y.kind, y.from, y.message, y.byte);
@@ -316,7 +322,7 @@ void check_probe_packets(const Outcome& o) {
     const std::vector<occam::LinkPacket> seen = it == o.packets.end() ? std::vector<occam::LinkPacket>{} : it->second;
     CHECK(std::is_sorted(seen.begin(), seen.end(),
                          [](const occam::LinkPacket& x, const occam::LinkPacket& y) { return x.end < y.end; }));
-    CHECK(in_canonical_order(seen) == in_canonical_order(packets_in(o.final.traces[i])));
+    CHECK(without_values(in_canonical_order(seen)) == in_canonical_order(packets_in(o.final.traces[i])));
   }
 }
 
@@ -356,6 +362,13 @@ TEST_CASE("the fast path gives the detailed model's packet events, observations 
     // A probe on the links is given the same packets in both modes, those of the trace.
     check_probe_packets(d);
     check_probe_packets(f);
+    // And with the same byte values (bytes are random, so a wrong one shows).
+    for (const auto& [name, packets] : d.packets) {
+      CAPTURE(name);
+      const auto it = f.packets.find(name);
+      REQUIRE(it != f.packets.end());
+      CHECK(in_canonical_order(it->second) == in_canonical_order(packets));
+    }
     detailed_events += d.link_events;
     fast_events += f.link_events;
     messages += d.messages;

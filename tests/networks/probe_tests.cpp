@@ -73,6 +73,12 @@ std::vector<occam::LinkPacket> packets_in(const std::vector<link::PacketEvent>& 
   return out;
 }
 
+// The trace has no byte values: compare the rest.
+std::vector<occam::LinkPacket> without_values(std::vector<occam::LinkPacket> v) {
+  for (auto& p : v) p.value = 0;
+  return v;
+}
+
 sim::Duration total(const std::vector<Recorder::Burst>& bursts) {
   sim::Duration d;
   for (const auto& b : bursts) d += b.end - b.start;
@@ -141,7 +147,11 @@ TEST_CASE("a probe on two linked processors sees each dispatch, burst and block,
   const auto from_trace = packets_in(l.trace());
   REQUIRE(from_trace.size() == 8);
   CHECK(probe.packets.size() == 1);
-  CHECK(probe.packets[l.name()] == from_trace);
+  CHECK(without_values(probe.packets[l.name()]) == from_trace);
+  // The data packets carry the word's bytes, least significant first; acks carry none.
+  std::vector<int> values;
+  for (const auto& p : probe.packets[l.name()]) values.push_back(p.value);
+  CHECK(values == std::vector<int>{0, 42, 0, 0, 0, 0, 0, 0});
   // The sender resumes at its last ack's end, the receiver when its last byte has arrived.
   CHECK(sent == from_trace[6].end);
   CHECK(from_trace[6].kind == Kind::ack);
@@ -230,7 +240,7 @@ TEST_CASE("a run with a probe reports exactly what the run without one reports",
     auto expected = traced[name];
     std::sort(packets.begin(), packets.end(), by_end);
     std::sort(expected.begin(), expected.end(), by_end);
-    CHECK(packets == expected);
+    CHECK(without_values(packets) == expected);
   }
 }
 

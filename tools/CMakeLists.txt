@@ -5,7 +5,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 
 # The command line's own pieces: the embedded default topology.
 add_library(t800emu_app STATIC ${CMAKE_CURRENT_BINARY_DIR}/default_topology.cpp)
-target_link_libraries(t800emu_app PUBLIC t800emu_kernels t800emu_session)
+target_link_libraries(t800emu_app PUBLIC t800emu_kernels t800emu_session t800emu_trace)
 
 add_executable(t800emu t800emu.cpp)
 target_link_libraries(t800emu PRIVATE t800emu_app Boost::program_options)

@@ -23,6 +23,10 @@
 #include "emulator/t800/cost_table.hpp"
 #include "emulator/program/precedence_graph.hpp"
 #include "emulator/session/scenario.hpp"
+#include "emulator/trace/chrome_trace.hpp"
+#include "emulator/trace/recorder.hpp"
+#include "emulator/trace/trace_file.hpp"
+#include "emulator/trace/vcd.hpp"
 #include "occam_kernels/programs/shipped.hpp"
 #include "tools/app/default_topology.hpp"
 
@@ -128,6 +132,77 @@ bool parse_max_time(const std::string& text, double& seconds, std::string& error
   return true;
 }
 
+// --trace-periods FIRST:COUNT.
+bool parse_trace_periods(const std::string& text, trace::Window& window, std::string& error) {
+  const auto colon = text.find(':');
+  const auto number = [](std::string_view s, std::uint64_t& v) {
+    if (s.empty() || s.find_first_not_of("0123456789") != std::string_view::npos) return false;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    return ec == std::errc{} && end == s.data() + s.size();
+  };
+  std::uint64_t first = 0, count = 0;
+  if (colon == std::string::npos || !number(std::string_view(text).substr(0, colon), first) ||
+      !number(std::string_view(text).substr(colon + 1), count)) {
+    error = fmt::format("--trace-periods '{}' is not FIRST:COUNT (whole numbers, say 1:10)", text);
+    return false;
+  }
+  if (first < 1 || first > session::kMaxPeriods || count < 1 || count > trace::kMaxWindowPeriods) {
+    error = fmt::format("--trace-periods {} is out of range (expected FIRST 1 .. {}, COUNT 1 .. {})", text, session::kMaxPeriods,
+                        trace::kMaxWindowPeriods);
+    return false;
+  }
+  window = {first, count};
+  return true;
+}
+
+// What to trace and where: the files of one run.
+struct TraceRequest {
+  std::string json, vcd;  // empty: not asked for
+  trace::Window window;
+  bool any() const { return !json.empty() || !vcd.empty(); }
+};
+
+// compare writes one trace per topology: FILE's stem, "-", the topology's stem, FILE's extension
+// (trace.json and farm3.top give trace-farm3.json).
+std::string per_topology(const std::string& file, const std::string& topology) {
+  if (file.empty()) return file;
+  const std::filesystem::path f(file);
+  std::filesystem::path out = f.parent_path() / (f.stem().string() + "-" + std::filesystem::path(topology).stem().string());
+  out += f.extension();
+  return out.string();
+}
+
+// Runs the scenario with a recorder if traces are asked for, and writes them even if the
+// emulation fails (a deadlock's timeline is the one worth seeing). False, with error, if a
+// trace cannot be written.
+report::RunSummary run_traced(const session::Registry& registry, session::Scenario scenario, const TraceRequest& request,
+                              std::string& write_error) {
+  if (!request.any()) return session::run(registry, scenario);
+  trace::Recorder recorder(request.window);
+  scenario.probe = &recorder;
+  session::Session session(registry, scenario);
+  recorder.set_layout(trace::layout_of(session.network()));
+  const auto write = [&] {
+    const trace::Timeline& t = recorder.finish(session.network().kernel().now());
+    for (const auto& [file, text] : {std::pair{request.json, &trace::chrome_trace}, std::pair{request.vcd, &trace::vcd}}) {
+      if (file.empty() || !write_error.empty()) continue;
+      if (!trace::write_file(file, text(t), write_error)) return;
+      if (t.dropped != 0) {
+        fmt::print(stderr, "t800emu: warning: {} stops at {} events ({} left out); trace fewer periods (--trace-periods)\n", file,
+                   trace::kDefaultMaxEvents, t.dropped);
+      }
+    }
+  };
+  try {
+    report::RunSummary summary = session.finish();
+    write();
+    return summary;
+  } catch (const session::EmulationError&) {
+    write();
+    throw;
+  }
+}
+
 std::string cost_table_text() {
   std::string out = "instruction            cycles  bytes  source (confidence)\n";
   for (const auto& i : t800::kInstructions) {
@@ -210,7 +285,10 @@ int main(int argc, char** argv) {
       ("param", po::value<std::vector<std::string>>(), "NAME=VALUE: set a program or controller parameter (repeatable)")
       ("format", po::value<std::string>()->default_value("text"), "text or json (graph: also dot)")
       ("output,o", po::value<std::string>(), "write the report to this file (whole or not at all)")
-      ("max-time", po::value<std::string>(), "stop the emulation at this many emulated seconds");
+      ("max-time", po::value<std::string>(), "stop the emulation at this many emulated seconds")
+      ("trace", po::value<std::string>(), "write a Chrome trace-event JSON timeline (Perfetto, chrome://tracing) to this file; compare: one per topology, FILE-TOPOLOGY.json")
+      ("vcd", po::value<std::string>(), "write a Value Change Dump (GTKWave) of every link wire at bit level and each processor's process to this file")
+      ("trace-periods", po::value<std::string>(), "FIRST:COUNT, the periods --trace and --vcd cover (default 1:10)");
   po::options_description hidden;
   hidden.add_options()("words", po::value<std::vector<std::string>>(), "command and topology");
   po::options_description all;
@@ -256,6 +334,10 @@ int main(int argc, char** argv) {
   session::Registry registry;
   kernels::register_shipped(registry);
 
+  if ((command == "costs" || command == "kernels" || command == "graph") && (vm.count("trace") || vm.count("vcd") || vm.count("trace-periods"))) {
+    fmt::print(stderr, "t800emu: error: --trace, --vcd and --trace-periods apply to run and compare, not {}\n", command);
+    return kUsageError;
+  }
   std::string text;
   if (command == "costs") {
     if (!words.empty()) {
@@ -316,6 +398,48 @@ int main(int argc, char** argv) {
         set(p.substr(0, eq), p.substr(eq + 1));
       }
     }
+    TraceRequest traces;
+    if (vm.count("trace")) traces.json = vm["trace"].as<std::string>();
+    if (vm.count("vcd")) traces.vcd = vm["vcd"].as<std::string>();
+    if (vm.count("trace-periods")) {
+      if (!traces.any()) {
+        fmt::print(stderr, "t800emu: error: --trace-periods needs --trace or --vcd\n");
+        return kUsageError;
+      }
+      if (!parse_trace_periods(vm["trace-periods"].as<std::string>(), traces.window, error)) {
+        fmt::print(stderr, "t800emu: error: {}\n", error);
+        return kUsageError;
+      }
+    }
+    // Files the traces go to, per topology; checked before anything is emulated.
+    std::vector<TraceRequest> trace_files;
+    if (command == "compare") {
+      for (const auto& w : words) {
+        TraceRequest r = traces;
+        r.json = per_topology(traces.json, w);
+        r.vcd = per_topology(traces.vcd, w);
+        for (const auto& other : trace_files) {
+          if ((!r.json.empty() && r.json == other.json) || (!r.vcd.empty() && r.vcd == other.vcd)) {
+            fmt::print(stderr, "t800emu: error: two topologies named {} would write the same trace {}\n",
+                       std::filesystem::path(w).stem().string(), r.json.empty() ? r.vcd : r.json);
+            return kUsageError;
+          }
+        }
+        trace_files.push_back(r);
+      }
+    } else {
+      trace_files.push_back(traces);
+    }
+    for (const auto& r : trace_files) {
+      for (const auto* file : {&r.json, &r.vcd}) {
+        if (file->empty()) continue;
+        if (const std::string problem = trace::folder_problem(*file); !problem.empty()) {
+          fmt::print(stderr, "t800emu: error: {}\n", problem);
+          return kUsageError;
+        }
+      }
+    }
+    std::string trace_error;
     std::string current;  // the topology being emulated, for messages
     try {
       if (command == "compare") {
@@ -323,9 +447,9 @@ int main(int argc, char** argv) {
         std::vector<net::Topology> topologies;
         for (const auto& w : words) topologies.push_back(net::load_topology(w));
         std::vector<report::RunSummary> runs;
-        for (auto& t : topologies) {
-          current = t.file;
-          runs.push_back(session::run(registry, session::Scenario{std::move(t), settings}));
+        for (std::size_t i = 0; i < topologies.size(); ++i) {
+          current = topologies[i].file;
+          runs.push_back(run_traced(registry, session::Scenario{std::move(topologies[i]), settings}, trace_files[i], trace_error));
         }
         const auto compared = report::compare(std::move(runs));
         text = format == "json" ? report::format_comparison_json(compared) : report::format_comparison_text(compared);
@@ -341,7 +465,7 @@ int main(int argc, char** argv) {
                                                          : program::GraphFormat::text,
                                        g.grade);
         } else {
-          const report::RunSummary summary = session::run(registry, scenario);
+          const report::RunSummary summary = run_traced(registry, scenario, trace_files.front(), trace_error);
           text = format == "json" ? report::format_json(summary) : report::format_text(summary);
         }
       }
@@ -349,6 +473,7 @@ int main(int argc, char** argv) {
       fmt::print(stderr, "{}\n", e.what());
       return kUsageError;
     } catch (const session::EmulationError& e) {
+      if (!trace_error.empty()) fmt::print(stderr, "t800emu: error: {}\n", trace_error);
       std::string_view message = e.what();  // may end with the list of blocked processes
       while (!message.empty() && message.back() == '\n') message.remove_suffix(1);
       if (command == "compare") fmt::print(stderr, "t800emu: {}: {}\n", current, message);
@@ -360,6 +485,10 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       fmt::print(stderr, "t800emu: internal error (please report it): {}\n", e.what());
       return kInternalError;
+    }
+    if (!trace_error.empty()) {
+      fmt::print(stderr, "t800emu: error: {}\n", trace_error);
+      return kUsageError;
     }
   }
 

@@ -40,3 +40,31 @@ network_cli_test(param_option 0 -o "program single \\(REAL64, trig once" -- ${BI
 network_cli_test(param_unknown 2 -e "command line: error: unknown parameter 'nosuch'" -- ${BIN} --param nosuch=1 --periods 2)
 network_cli_test(param_out_of_range 2 -e "command line: error: --param M=-5 is out of range \\(expected 0 .. 1000000\\)" -- ${BIN} --param M=-5)
 network_cli_test(param_not_pair 2 -e "--param 'm1' is not NAME=VALUE" -- ${BIN} --param m1)
+# Traces (docs/traces.md): --trace and --vcd write their files whole, the same bytes twice,
+# compare one per topology; the options' errors exit 2 and name the reason.
+set(TRACE_DIR ${CMAKE_CURRENT_BINARY_DIR}/trace_out)
+add_test(NAME networks.cli.trace_run_writes_both
+         COMMAND sh -c "rm -rf \"$3\" && mkdir -p \"$3\" && \"$1\" run \"$2\" --periods 3 --trace \"$3/t.json\" --vcd \"$3/t.vcd\" >/dev/null \
+&& head -c 15 \"$3/t.json\" | grep -q '{\"traceEvents\"' && grep -q '^\\$timescale 1ps \\$end' \"$3/t.vcd\" \
+&& ! ls \"$3\" | grep -q tmp" sh ${BIN} ${TOP}/pipeline4.top ${TRACE_DIR}/run)
+add_test(NAME networks.cli.trace_same_bytes_twice
+         COMMAND sh -c "rm -rf \"$3\" && mkdir -p \"$3\" && for i in 1 2; do \"$1\" run \"$2\" --periods 4 --trace-periods 2:2 \
+--trace \"$3/t$i.json\" --vcd \"$3/t$i.vcd\" >/dev/null || exit 1; done && cmp \"$3/t1.json\" \"$3/t2.json\" && cmp \"$3/t1.vcd\" \"$3/t2.vcd\"" sh
+         ${BIN} ${TOP}/farm3.top ${TRACE_DIR}/twice)
+add_test(NAME networks.cli.trace_compare_one_per_topology
+         COMMAND sh -c "rm -rf \"$4\" && mkdir -p \"$4\" && \"$1\" compare \"$2\" \"$3\" --periods 2 --trace \"$4/c.json\" >/dev/null \
+&& test -s \"$4/c-single.json\" && test -s \"$4/c-pipeline4.json\" && ! test -e \"$4/c.json\"" sh
+         ${BIN} ${TOP}/single.top ${TOP}/pipeline4.top ${TRACE_DIR}/compare)
+network_cli_test(trace_missing_folder 2 -e "^t800emu: error: cannot write /nonexistent-t800emu/t\\.json: folder /nonexistent-t800emu does not exist$"
+                 -- ${BIN} --periods 2 --trace /nonexistent-t800emu/t.json)
+network_cli_test(vcd_missing_folder 2 -e "cannot write /nonexistent-t800emu/t\\.vcd: folder /nonexistent-t800emu does not exist"
+                 -- ${BIN} --periods 2 --vcd /nonexistent-t800emu/t.vcd)
+network_cli_test(trace_periods_not_pair 2 -e "--trace-periods '5' is not FIRST:COUNT" -- ${BIN} --trace-periods 5 --trace t.json)
+network_cli_test(trace_periods_zero 2 -e "--trace-periods 0:3 is out of range \\(expected FIRST 1 \\.\\. 100000000, COUNT 1 \\.\\. 100000\\)"
+                 -- ${BIN} --trace-periods 0:3 --trace t.json)
+network_cli_test(trace_periods_alone 2 -e "--trace-periods needs --trace or --vcd" -- ${BIN} --trace-periods 1:2)
+network_cli_test(trace_not_for_costs 2 -e "apply to run and compare, not costs" -- ${BIN} costs --trace t.json)
+network_cli_test(trace_not_for_graph 2 -e "apply to run and compare, not graph" -- ${BIN} graph --vcd t.vcd)
+network_cli_test(trace_compare_same_stem 2 -e "two topologies named single would write the same trace"
+                 -- ${BIN} compare ${TOP}/single.top ${TOP}/single.top --trace t.json)
+network_cli_test(trace_help 0 -o "--trace-periods arg" -o "--vcd arg" -- ${BIN} --help)

@@ -60,7 +60,10 @@ std::uint32_t Recorder::process_id(const std::string& processor, const std::stri
 }
 
 bool Recorder::keep() {
-  if (timeline_.items() < max_events_) return true;
+  if (kept_ < max_events_) {
+    ++kept_;
+    return true;
+  }
   ++timeline_.dropped;
   return false;
 }
@@ -82,30 +85,35 @@ void Recorder::open(std::size_t cpu, std::uint32_t process, occam::Priority pri,
   cpus_[cpu] = Cpu{true, process, pri, at};
 }
 
+// Past the window, processors are not followed (their slices were closed at its end).
 void Recorder::dispatch(const std::string& processor, const occam::Process& p, occam::Priority pri, sim::Time at) {
+  if (ended_) return;
   const std::size_t cpu = processor_index(processor);
   close(cpu, at);
   open(cpu, process_id(processor, p.name()), pri, at);
 }
 
 void Recorder::block(const std::string& processor, const occam::Process&, occam::Priority, sim::Time at) {
+  if (ended_) return;
   close(processor_index(processor), at);
 }
 
 void Recorder::idle(const std::string& processor, sim::Time at) {
+  if (ended_) return;
   const std::size_t cpu = processor_index(processor);
   close(cpu, at);
   open(cpu, 0, occam::Priority::low, at);
 }
 
 void Recorder::packet(const std::string& link, const occam::LinkPacket& packet) {
+  if (!in_window(packet.start)) return;
   const auto [it, added] = link_index_.try_emplace(link, timeline_.layout.links.size());
   if (added) {
     const std::int64_t bits = packet.kind == occam::LinkPacket::Kind::data ? 11 : 2;
     timeline_.layout.links.push_back(LinkLayout{link, {"a", "b"}, {0, 0}, sim::Duration::ps((packet.end - packet.start).ps() / bits)});
     timeline_.packets.emplace_back();
   }
-  if (in_window(packet.start) && keep()) timeline_.packets[it->second].push_back(packet);
+  if (keep()) timeline_.packets[it->second].push_back(packet);
 }
 
 void Recorder::mark(const occam::Process& p, std::string_view label, sim::Time at) {
@@ -120,6 +128,7 @@ void Recorder::mark(const occam::Process& p, std::string_view label, sim::Time a
     if (period == w.first + w.count) {
       ended_ = true;
       timeline_.end = at;
+      for (std::size_t cpu = 0; cpu < cpus_.size(); ++cpu) close(cpu, at);
     }
     if (period >= w.first && period <= w.first + w.count) sample_times_.push_back(at);
   }

@@ -105,6 +105,7 @@ class Recorder final : public occam::Probe {
   bool keep();  // room for one more item
 
   std::size_t max_events_;
+  std::size_t kept_ = 0;  // slices, packets and marks kept (periods and levels are not counted)
   Timeline timeline_;
   bool started_ = false, ended_ = false, window_is_run_end_ = false;
   std::uint64_t samples_ = 0;

@@ -28,6 +28,15 @@
 //                                                --scale X multiplies them, --only runs the
 //                                                cases whose name contains TEXT
 //                                                ("commstime PAR low", "ping-pong")
+//   t800emu-bench --trace [--periods N] [TOPOLOGY...]
+//                                                the cost of t800emu --trace and --vcd: each
+//                                                topology run without a probe; with the trace
+//                                                recorder on but its window past the run (the
+//                                                probe's cost for periods not traced); and with
+//                                                all N periods traced, both forms written out (in
+//                                                memory, not to disk). Host ns a period for each,
+//                                                and the bytes of each form a traced period
+//                                                (docs/traces.md)
 //   t800emu-bench --soak N [--every K] [TOPOLOGY] one run of N periods, stopped every K periods
 //                                                (default N/10) to print the resident memory:
 //                                                flat if nothing accumulates per period
@@ -59,6 +68,9 @@
 #include "emulator/net/topology.hpp"
 #include "emulator/occam/channel.hpp"
 #include "emulator/session/scenario.hpp"
+#include "emulator/trace/chrome_trace.hpp"
+#include "emulator/trace/recorder.hpp"
+#include "emulator/trace/vcd.hpp"
 #include "occam_kernels/programs/shipped.hpp"
 #include "tools/app/default_topology.hpp"
 
@@ -139,6 +151,44 @@ int speed(const session::Registry& registry, std::uint64_t periods, const std::v
                t.host_s * 1e9 / n, s.emulated_s / t.host_s, megabytes(peak_resident_bytes()),
                static_cast<double>(c.kernel_events) / n, static_cast<double>(c.link_kernel_events) / n,
                static_cast<double>(c.link_messages) / n);
+  }
+  return 0;
+}
+
+// What tracing costs: the same run without a probe, with the recorder over the default window
+// and over every period; the recorded runs' host time includes writing both forms to memory.
+int trace_cost(const session::Registry& registry, std::uint64_t periods, const std::vector<std::string>& files) {
+  fmt::print("{:<34} {:>8} {:>12} {:>15} {:>15} {:>17} {:>16}\n", "topology", "periods", "ns/period", "ns/p (not kept)",
+             "ns/p (traced)", "JSON bytes/period", "VCD bytes/period");
+  for (const auto& f : files) {
+    const Timed plain = timed_run(registry, session::Scenario{load(f), {setting("periods", periods)}});
+    struct Traced {
+      double host_s = 0;
+      std::size_t json = 0, vcd = 0;
+      std::uint64_t dropped = 0;
+    };
+    const auto traced = [&](trace::Window window) {
+      Traced out;
+      trace::Recorder recorder(window);
+      session::Scenario scenario{load(f), {setting("periods", periods)}};
+      scenario.probe = &recorder;
+      const auto start = std::chrono::steady_clock::now();
+      session::Session run(registry, scenario);
+      recorder.set_layout(trace::layout_of(run.network()));
+      run.finish();
+      const trace::Timeline& t = recorder.finish(run.network().kernel().now());
+      out.json = trace::chrome_trace(t).size();
+      out.vcd = trace::vcd(t).size();
+      out.host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      out.dropped = t.dropped;
+      return out;
+    };
+    const Traced past = traced(trace::Window{periods + 1, 1});
+    const Traced all = traced(trace::Window{1, periods});
+    const double n = static_cast<double>(periods);
+    fmt::print("{:<34} {:>8} {:>12.0f} {:>15.0f} {:>15.0f} {:>17.0f} {:>16.0f}{}\n", f.empty() ? "single.top (embedded)" : f, periods,
+               plain.host_s * 1e9 / n, past.host_s * 1e9 / n, all.host_s * 1e9 / n, static_cast<double>(all.json) / n,
+               static_cast<double>(all.vcd) / n, all.dropped != 0 ? fmt::format("  ({} events past the bound)", all.dropped) : "");
   }
   return 0;
 }
@@ -342,7 +392,7 @@ int soak(const session::Registry& registry, std::uint64_t periods, std::uint64_t
 
 int main(int argc, char** argv) {
   std::uint64_t periods = 200'000, soak_periods = 0, every = 0;
-  bool run_suite = false;
+  bool run_suite = false, run_trace = false;
   double scale = 1.0;
   std::string only;
   std::vector<std::string> files;
@@ -356,6 +406,8 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--suite") {
       run_suite = true;
+    } else if (a == "--trace") {
+      run_trace = true;
     } else if (a == "--scale") {
       if (i + 1 >= argc || !parse_scale(argv[++i], scale)) {
         fmt::print(stderr, "t800emu-bench: --scale needs a number above 0\n");
@@ -386,6 +438,7 @@ int main(int argc, char** argv) {
   register_pingpong(registry);
   try {
     if (run_suite) return suite(registry, scale, only);
+    if (run_trace) return trace_cost(registry, periods, files);
     if (soak_periods > 0) {
       if (files.size() != 1) {
         fmt::print(stderr, "t800emu-bench: --soak takes one topology\n");

@@ -304,7 +304,7 @@ TEST_CASE("a Chrome trace of a shipped run holds every switch, packet, mark, per
   }
 }
 
-TEST_CASE("--trace-periods keeps the window's periods only: from its first sample to the next window's", "[trace]") {
+TEST_CASE("a window of periods (--trace-periods) keeps its periods only: from its first sample to the next window's", "[trace]") {
   trace::Recorder recorder(trace::Window{2, 2});
   Journal journal;
   journal.next = &recorder;

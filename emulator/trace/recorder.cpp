@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <unordered_map>
 
 namespace t800emu::trace {
 
@@ -44,6 +45,17 @@ void Recorder::set_layout(Layout layout) {
 
 // A processor or link the layout does not name gets a track of its own (a probe set by hand).
 std::size_t Recorder::processor_index(const std::string& name) {
+  // Each processor passes its own name member: look it up by address first (checked, as a
+  // caller's string may be another's later), by value only the first time.
+  if (const auto hit = cpu_by_address_.find(&name); hit != cpu_by_address_.end() && timeline_.layout.processors[hit->second] == name) {
+    return hit->second;
+  }
+  const std::size_t i = processor_index_by_name(name);
+  cpu_by_address_[&name] = i;
+  return i;
+}
+
+std::size_t Recorder::processor_index_by_name(const std::string& name) {
   const auto [it, added] = cpu_index_.try_emplace(name, timeline_.layout.processors.size());
   if (added) {
     timeline_.layout.processors.push_back(name);
@@ -51,6 +63,18 @@ std::size_t Recorder::processor_index(const std::string& name) {
     timeline_.slices.emplace_back();
   }
   return it->second;
+}
+
+// By the process's address first (checked: a process that ended may leave its place to another).
+std::uint32_t Recorder::process_id(const std::string& processor, const occam::Process& p) {
+  const std::string& name = p.name();
+  if (const auto hit = process_by_address_.find(&p); hit != process_by_address_.end()) {
+    const auto& known = timeline_.processes[hit->second - 1];
+    if (known.name == name && known.processor == processor) return hit->second;
+  }
+  const std::uint32_t id = process_id(processor, name);
+  process_by_address_[&p] = id;
+  return id;
 }
 
 std::uint32_t Recorder::process_id(const std::string& processor, const std::string& name) {
@@ -90,7 +114,7 @@ void Recorder::dispatch(const std::string& processor, const occam::Process& p, o
   if (ended_) return;
   const std::size_t cpu = processor_index(processor);
   close(cpu, at);
-  open(cpu, process_id(processor, p.name()), pri, at);
+  open(cpu, process_id(processor, p), pri, at);
 }
 
 void Recorder::block(const std::string& processor, const occam::Process&, occam::Priority, sim::Time at) {
@@ -139,7 +163,7 @@ void Recorder::mark(const occam::Process& p, std::string_view label, sim::Time a
   }
   period = ++count->second;
   if (period >= w.first && period < w.first + w.count) label_times_[{count->first, period}] = at;
-  if (in_window(at) && keep()) timeline_.marks.push_back({std::string(label), process_id(p.where().name(), p.name()), at});
+  if (in_window(at) && keep()) timeline_.marks.push_back({std::string(label), process_id(p.where().name(), p), at});
 }
 
 namespace {

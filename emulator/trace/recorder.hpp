@@ -12,6 +12,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -98,6 +99,8 @@ class Recorder final : public occam::Probe {
     sim::Time since;
   };
   std::size_t processor_index(const std::string& name);
+  std::size_t processor_index_by_name(const std::string& name);
+  std::uint32_t process_id(const std::string& processor, const occam::Process& p);
   std::uint32_t process_id(const std::string& processor, const std::string& name);
   void close(std::size_t cpu, sim::Time at);
   void open(std::size_t cpu, std::uint32_t process, occam::Priority pri, sim::Time at);
@@ -112,6 +115,8 @@ class Recorder final : public occam::Probe {
   std::vector<Cpu> cpus_;
   std::map<std::string, std::size_t> cpu_index_, link_index_;
   std::map<std::pair<std::string, std::string>, std::uint32_t> process_ids_;
+  std::unordered_map<const std::string*, std::size_t> cpu_by_address_;
+  std::unordered_map<const occam::Process*, std::uint32_t> process_by_address_;
   // The marks of the window's periods, by label then period: the level spans, at the end.
   std::map<std::string, std::uint64_t, std::less<>> label_counts_;
   std::map<std::pair<std::string, std::uint64_t>, sim::Time> label_times_;

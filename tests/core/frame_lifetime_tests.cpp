@@ -9,6 +9,7 @@
 
 #include "emulator/net/network.hpp"
 #include "emulator/net/topology.hpp"
+#include "tests/support/two_linked_nodes.hpp"
 #include "tests/core/helpers.hpp"
 
 using namespace core_tests;
@@ -25,21 +26,7 @@ using t800emu::t800::Processor;
 namespace {
 
 // Nodes a and b (20 MHz) joined by one link at 20 Mbit/s.
-Topology two_linked_nodes() {
-  Topology t;
-  t.file = "test.top";
-  for (const char* n : {"a", "b"}) {
-    NodeSpec node;
-    node.name = n;
-    t.nodes.push_back(node);
-  }
-  ConnectSpec c;
-  c.from = {"a", 0};
-  c.to = {"b", 1};
-  c.mbit_per_s = 20;
-  t.connects.push_back(c);
-  return t;
-}
+Topology two_linked_nodes() { return t800emu::test::two_linked_nodes("test.top", 1); }
 
 // Lives in a process's frame and, when the frame is destroyed, writes down what its process
 // waits for, whether its processor still lists it and the bytes on its link: it reads the

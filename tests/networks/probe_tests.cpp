@@ -13,6 +13,7 @@
 
 #include "emulator/net/network.hpp"
 #include "emulator/net/topology.hpp"
+#include "tests/support/two_linked_nodes.hpp"
 #include "emulator/occam/channel.hpp"
 #include "emulator/occam/probe.hpp"
 #include "emulator/report/run_summary.hpp"
@@ -86,21 +87,7 @@ sim::Duration total(const std::vector<Recorder::Burst>& bursts) {
 }
 
 // Nodes a and b (20 MHz) joined by a 20 Mbit/s link.
-net::Topology two_linked_nodes() {
-  net::Topology t;
-  t.file = "probe.top";
-  for (const char* n : {"a", "b"}) {
-    net::NodeSpec node;
-    node.name = n;
-    t.nodes.push_back(node);
-  }
-  net::ConnectSpec c;
-  c.from = {"a", 0};
-  c.to = {"b", 0};
-  c.mbit_per_s = 20;
-  t.connects.push_back(c);
-  return t;
-}
+net::Topology two_linked_nodes() { return test::two_linked_nodes("probe.top"); }
 
 using Word = occam::Channel<std::int32_t>;
 

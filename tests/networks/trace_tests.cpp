@@ -21,6 +21,7 @@
 #include "emulator/trace/recorder.hpp"
 #include "emulator/trace/vcd.hpp"
 #include "tests/support/shipped_session.hpp"
+#include "tests/support/two_linked_nodes.hpp"
 
 using namespace t800emu;
 using Kind = occam::LinkPacket::Kind;
@@ -136,21 +137,7 @@ void check_trace_holds_journal(const nlohmann::json& trace, const Journal& j, co
 }
 
 // Nodes a and b (20 MHz) joined by a 20 Mbit/s link.
-net::Topology two_linked_nodes() {
-  net::Topology t;
-  t.file = "trace.top";
-  for (const char* n : {"a", "b"}) {
-    net::NodeSpec node;
-    node.name = n;
-    t.nodes.push_back(node);
-  }
-  net::ConnectSpec c;
-  c.from = {"a", 0};
-  c.to = {"b", 0};
-  c.mbit_per_s = 20;
-  t.connects.push_back(c);
-  return t;
-}
+net::Topology two_linked_nodes() { return test::two_linked_nodes("trace.top"); }
 
 using Word = occam::Channel<std::int32_t>;
 

@@ -39,6 +39,10 @@ using namespace t800emu;
 
 namespace {
 
+// The file a setting made here is reported against (program::ParameterSetting::where); errors
+// found there are printed as the command line's own.
+const std::string kCommandLine = "command line";
+
 constexpr int kOk = 0, kEmulationError = 1, kUsageError = 2, kInternalError = 3;
 
 // --max-time bounds, the same as PARAM max.time.s (session_parameters, emulator/session/session.cpp).
@@ -48,7 +52,7 @@ const char* kUsage = R"(usage: t800emu [run] [TOPOLOGY] [options]
        t800emu compare TOPOLOGY TOPOLOGY... [options]
        t800emu graph [TOPOLOGY] [--format text|json|dot]
        t800emu kernels [--format text|json]
-       t800emu costs
+       t800emu costs [--format text|json]
        t800emu --help | --version
 
 With no topology, runs the embedded default: the paper's case study (topologies/single.top),
@@ -65,14 +69,6 @@ the 2-DOF inverse-dynamics controller on one T800-20 with on-chip RAM, 1 ms peri
 Any parameter of the program or its controller (t800emu kernels lists them) can be set with
 --param NAME=VALUE, as a topology's PARAM line would; the command line wins.
 )";
-
-// Writes the whole text to path, or nothing: a temporary file in the same folder, then rename.
-bool write_whole(const std::string& path, const std::string& text, std::string& error) {
-  app::AtomicFile file;
-  if (!file.open(path, error)) return false;
-  file.write(text);
-  return file.commit(error);
-}
 
 // Runs a session to its report; on a terminal, with a progress line while it runs (stepped by
 // Session::advance: the same events, so the same report).
@@ -129,6 +125,24 @@ bool parse_max_time(const std::string& text, double& seconds, std::string& error
   }
   seconds = value;
   return true;
+}
+
+// Every error the command line itself reports starts so, whoever found it (README.md, docs/reliability.md).
+void print_error(const std::string& message) { fmt::print(stderr, "t800emu: error: {}\n", message); }
+
+std::string cost_table_json() {
+  nlohmann::ordered_json j;
+  auto& instructions = j["instructions"] = nlohmann::ordered_json::array();
+  for (const auto& i : t800::kInstructions) {
+    instructions.push_back({{"name", i.name}, {"cycles", i.cycles}, {"code_bytes", i.code_bytes}, {"data_words", i.data_words},
+                            {"source", i.source}, {"confidence", std::string(1, i.confidence)}});
+  }
+  auto& facts = j["facts"] = nlohmann::ordered_json::array();
+  for (const auto& f : t800::kFacts) {
+    facts.push_back({{"name", f.name}, {"value", f.value}, {"unit", f.unit}, {"source", f.source},
+                     {"confidence", std::string(1, f.confidence)}});
+  }
+  return j.dump(2) + "\n";
 }
 
 std::string cost_table_text() {
@@ -249,18 +263,35 @@ int main(int argc, char** argv) {
     command = words[0];
     words.erase(words.begin());
   } else if (words.size() > 1) {  // "t800emu FILE" runs FILE; two words start with a command
-    fmt::print(stderr, "t800emu: error: unknown command '{}' (expected run, compare, graph, kernels or costs)\n", words[0]);
+    print_error(fmt::format("unknown command '{}' (expected run, compare, graph, kernels or costs)", words[0]));
     return kUsageError;
   }
   const std::string format = vm["format"].as<std::string>();
   if (format != "text" && format != "json" && !(command == "graph" && format == "dot")) {
-    fmt::print(stderr, "t800emu: error: --format '{}' is not known (expected text or json{})\n", format,
-               command == "graph" ? " or dot" : "");
+    print_error(fmt::format("--format '{}' is not known (expected text or json{})", format, command == "graph" ? " or dot" : ""));
     return kUsageError;
   }
   for (const char* option : {"csv", "brief"}) {
     if (vm.count(option) && command != "run") {
-      fmt::print(stderr, "t800emu: error: --{} is an option of run, not of {}\n", option, command);
+      print_error(fmt::format("--{} is an option of run, not of {}", option, command));
+      return kUsageError;
+    }
+  }
+  // costs and kernels print tables that no emulation option changes: an option they would ignore
+  // is refused, so that the user does not believe it took effect.
+  for (const char* option : {"periods", "precision", "trig", "parameters", "param", "max-time"}) {
+    if (vm.count(option) && (command == "costs" || command == "kernels")) {
+      print_error(fmt::format("--{} is not an option of {} (it takes --format and --output)", option, command));
+      return kUsageError;
+    }
+  }
+  // The report's file is created before any work, so a missing folder costs no emulation; it is
+  // renamed into place only when the report is whole (the destructor drops it on every error).
+  app::AtomicFile output;
+  if (vm.count("output")) {
+    std::string error;
+    if (!output.open(vm["output"].as<std::string>(), error)) {
+      print_error(error);
       return kUsageError;
     }
   }
@@ -270,38 +301,38 @@ int main(int argc, char** argv) {
   std::string text;
   if (command == "costs") {
     if (!words.empty()) {
-      fmt::print(stderr, "t800emu: error: costs takes no arguments\n");
+      print_error("costs takes no arguments");
       return kUsageError;
     }
-    text = cost_table_text();
+    text = format == "json" ? cost_table_json() : cost_table_text();
   } else if (command == "kernels") {
     if (!words.empty()) {
-      fmt::print(stderr, "t800emu: error: kernels takes no arguments\n");
+      print_error("kernels takes no arguments");
       return kUsageError;
     }
     text = kernels_text(registry, format == "json");
   } else {
     if ((command == "run" || command == "graph") && words.size() > 1) {
       if (command == "graph") {
-        fmt::print(stderr, "t800emu: error: graph takes one topology file, got {}\n", words.size());
+        print_error(fmt::format("graph takes one topology file, got {}", words.size()));
         return kUsageError;
       }
-      fmt::print(stderr, "t800emu: error: run takes one topology file, got {} (to set several side by side: t800emu compare)\n", words.size());
+      print_error(fmt::format("run takes one topology file, got {} (to set several side by side: t800emu compare)", words.size()));
       return kUsageError;
     }
     if (command == "compare" && words.size() < 2) {
-      fmt::print(stderr, "t800emu: error: compare takes two or more topology files, got {}\n", words.size());
+      print_error(fmt::format("compare takes two or more topology files, got {}", words.size()));
       return kUsageError;
     }
     std::vector<program::ParameterSetting> settings;
     const auto set = [&settings](const std::string& name, const std::string& value) {
-      settings.push_back({name, value, {"command line"}, {"command line"}});
+      settings.push_back({name, value, {kCommandLine}, {kCommandLine}});
     };
     std::string error;
     if (vm.count("periods")) {
       std::uint64_t periods = 0;
       if (!parse_periods(vm["periods"].as<std::string>(), periods, error)) {
-        fmt::print(stderr, "t800emu: error: {}\n", error);
+        print_error(error);
         return kUsageError;
       }
       set("periods", std::to_string(periods));
@@ -312,7 +343,7 @@ int main(int argc, char** argv) {
     if (vm.count("max-time")) {
       double seconds = 0;
       if (!parse_max_time(vm["max-time"].as<std::string>(), seconds, error)) {
-        fmt::print(stderr, "t800emu: error: {}\n", error);
+        print_error(error);
         return kUsageError;
       }
       set("max.time.s", vm["max-time"].as<std::string>());
@@ -321,7 +352,7 @@ int main(int argc, char** argv) {
       for (const auto& p : vm["param"].as<std::vector<std::string>>()) {
         const auto eq = p.find('=');
         if (eq == std::string::npos || eq == 0) {
-          fmt::print(stderr, "t800emu: error: --param '{}' is not NAME=VALUE\n", p);
+          print_error(fmt::format("--param '{}' is not NAME=VALUE", p));
           return kUsageError;
         }
         set(p.substr(0, eq), p.substr(eq + 1));
@@ -357,7 +388,7 @@ int main(int argc, char** argv) {
           app::PeriodCsv csv(csv_file);
           if (vm.count("csv")) {
             if (!csv_file.open(vm["csv"].as<std::string>(), error)) {
-              fmt::print(stderr, "t800emu: error: {}\n", error);
+              print_error(error);
               return kUsageError;
             }
             scenario.period_observer = &csv;
@@ -367,7 +398,7 @@ int main(int argc, char** argv) {
           if (vm.count("csv")) {
             csv.finish(run.record());
             if (!csv_file.commit(error)) {
-              fmt::print(stderr, "t800emu: error: {}\n", error);
+              print_error(error);
               return kUsageError;
             }
           }
@@ -376,7 +407,9 @@ int main(int argc, char** argv) {
         }
       }
     } catch (const net::TopologyError& e) {
-      fmt::print(stderr, "{}\n", e.what());
+      // A value given on the command line (--precision, --param) has no file to name.
+      if (e.where().file == kCommandLine) print_error(e.message());
+      else fmt::print(stderr, "{}\n", e.what());
       return kUsageError;
     } catch (const session::EmulationError& e) {
       std::string_view message = e.what();  // may end with the list of blocked processes
@@ -385,7 +418,7 @@ int main(int argc, char** argv) {
       else fmt::print(stderr, "t800emu: {}\n", message);
       return kEmulationError;
     } catch (const std::bad_alloc&) {
-      fmt::print(stderr, "t800emu: error: out of memory\n");
+      print_error("out of memory");
       return kEmulationError;
     } catch (const std::exception& e) {
       fmt::print(stderr, "t800emu: internal error (please report it): {}\n", e.what());
@@ -395,8 +428,9 @@ int main(int argc, char** argv) {
 
   if (vm.count("output")) {
     std::string error;
-    if (!write_whole(vm["output"].as<std::string>(), text, error)) {
-      fmt::print(stderr, "t800emu: error: {}\n", error);
+    output.write(text);
+    if (!output.commit(error)) {
+      print_error(error);
       return kUsageError;
     }
   } else {

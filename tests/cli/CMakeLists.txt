@@ -19,19 +19,32 @@ cli_test(run_file 0 -o "topology .*single\\.top" -o "^total " -- ${T800EMU_BIN} 
 cli_test(run_file_without_command 0 -o "^4 +[0-9.]+ us" -- ${T800EMU_BIN} ${SINGLE_TOP} --periods 10)
 cli_test(real64 0 -o "REAL64" -- ${T800EMU_BIN} --periods 10 --precision REAL64)
 cli_test(format_json 0 -o "\"levels\"" -- ${T800EMU_BIN} --periods 10 --format json)
+cli_test(costs_json 0 -o "^  \"instructions\": .$" -o "^  \"facts\": .$" -- ${T800EMU_BIN} costs --format json)
 
 # usage and input errors: exit 2, a message on standard error
 cli_test(unknown_option 2 -e "unrecognised option '--no-such-option'" -- ${T800EMU_BIN} --no-such-option)
 cli_test(format_bogus 2 -e "--format 'bogus' is not known" -- ${T800EMU_BIN} --format bogus)
 cli_test(missing_file 2 -e "no_such_topology\\.top" -e "cannot open" --
          ${T800EMU_BIN} run ${CMAKE_CURRENT_BINARY_DIR}/no_such_topology.top)
-cli_test(precision_real16 2 -e "precision 'REAL16' is not known" -- ${T800EMU_BIN} --precision REAL16)
+cli_test(precision_real16 2 -e "^t800emu: error: precision 'REAL16' is not known \\(expected REAL32 or REAL64\\)$" -n --
+         ${T800EMU_BIN} --precision REAL16)
 cli_test(periods_0 2 -e "--periods 0 is out of range" -- ${T800EMU_BIN} --periods 0)
 cli_test(periods_not_a_number 2 -e "periods" -- ${T800EMU_BIN} --periods ten)
 cli_test(trig_bogus 2 -e "trig 'sometimes' is not known" -- ${T800EMU_BIN} --trig sometimes)
 cli_test(parameters_bogus 2 -e "parameters 'consts' is not known" -- ${T800EMU_BIN} --parameters consts)
 cli_test(max_time_0 2 -e "--max-time" -- ${T800EMU_BIN} --max-time 0)
 cli_test(costs_with_argument 2 -e "costs takes no arguments" -- ${T800EMU_BIN} costs ${SINGLE_TOP})
+# costs and kernels print tables no emulation option changes: such an option is refused, not ignored
+cli_test(costs_refuses_periods 2 -e "^t800emu: error: --periods is not an option of costs \\(it takes --format and --output\\)$" -n --
+         ${T800EMU_BIN} costs --periods 5)
+cli_test(costs_refuses_param 2 -e "^t800emu: error: --param is not an option of costs " -n -- ${T800EMU_BIN} costs --param M=1)
+cli_test(costs_refuses_csv 2 -e "^t800emu: error: --csv is an option of run, not of costs$" -n -- ${T800EMU_BIN} costs --csv x.csv)
+cli_test(kernels_refuses_precision 2 -e "^t800emu: error: --precision is not an option of kernels " -n --
+         ${T800EMU_BIN} kernels --precision REAL64)
+# -o is checked before any work: into a missing folder, the run that would end on its time bound
+# (exit 1) is never started
+cli_test(output_missing_folder_before_run 2 -e "^t800emu: error: cannot write .*/no_such_folder/r\\.txt: no folder .*/no_such_folder$"
+         -- ${T800EMU_BIN} --max-time 0.0005 -o ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder/r.txt)
 cli_test(two_topologies 2 -e "one topology file, got 2" -- ${T800EMU_BIN} run ${SINGLE_TOP} ${SINGLE_TOP})
 
 # --csv and --brief (the CSV's contents: cli_tests)

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "emulator/t800/cost_table.hpp"
 #include "occam_kernels/controllers/paper_reference.hpp"
 
 namespace fs = std::filesystem;
@@ -428,4 +429,47 @@ TEST_CASE("CLI: no progress line when stderr is not a terminal", "[cli][progress
   const Result r = run({"run", std::string(T800EMU_TOPOLOGY_DIR) + "/farm7.top", "--periods", "6000", "--brief"});
   CHECK(r.code == 0);
   CHECK(r.err.empty());
+}
+
+TEST_CASE("CLI costs --format json: every instruction and fact of the cost table, -o writes the same", "[cli][costs]") {
+  const Result printed = run({"costs", "--format", "json"});
+  const json j = parse_report(printed);
+  REQUIRE(j["instructions"].size() == t800emu::t800::kInstructions.size());
+  REQUIRE(j["facts"].size() == t800emu::t800::kFacts.size());
+  for (std::size_t i = 0; i < t800emu::t800::kInstructions.size(); ++i) {
+    const auto& want = t800emu::t800::kInstructions[i];
+    const json& got = j["instructions"][i];
+    CAPTURE(got.dump());
+    CHECK(got["name"] == std::string(want.name));
+    CHECK(got["cycles"] == want.cycles);
+    CHECK(got["code_bytes"] == want.code_bytes);
+    CHECK(got["source"] == std::string(want.source));
+    CHECK(got["confidence"] == std::string(1, want.confidence));
+  }
+  for (std::size_t i = 0; i < t800emu::t800::kFacts.size(); ++i) {
+    CHECK(j["facts"][i]["name"] == std::string(t800emu::t800::kFacts[i].name));
+    CHECK(j["facts"][i]["value"] == t800emu::t800::kFacts[i].value);
+  }
+  const TempDir dir;
+  const fs::path file = dir.path / "costs.json";
+  const Result written = run({"costs", "--format", "json", "-o", file.string()});
+  CHECK(written.code == 0);
+  CHECK(written.out.empty());
+  CHECK(read_file(file) == printed.out);
+}
+
+TEST_CASE("CLI --output onto a folder named with a trailing slash: exit 2, the reason is that it is a folder", "[cli][output]") {
+  const TempDir dir;
+  const std::string target = dir.path.string() + "/";
+  const Result r = run({"costs", "--output", target});
+  CHECK(r.code == 2);
+  CHECK(r.err == "t800emu: error: cannot write " + target + ": Is a directory\n");
+  CHECK(fs::is_empty(dir.path));
+}
+
+TEST_CASE("CLI --output with an empty name: exit 2 saying so, before any emulation", "[cli][output]") {
+  const Result r = run({"--max-time", "0.0005", "--output", ""});  // the run alone would end with exit 1
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err == "t800emu: error: cannot write a file with an empty name\n");
 }

@@ -37,6 +37,6 @@ add_test(NAME networks.cli.graph_dot_renders
          COMMAND sh -c "\"$1\" graph \"$2\" --format dot | \"$3\" -Tsvg | grep -q '<svg'" sh ${BIN} ${TOP}/farm7.top ${DOT_PROGRAM})
 network_cli_test(kernels_lists 0 -o "^  paper-2dof: " -o "^    precision +REAL32 \\| REAL64" -o "^  farm: " -- ${BIN} kernels)
 network_cli_test(param_option 0 -o "program single \\(REAL64, trig once" -- ${BIN} --param precision=REAL64 --periods 2)
-network_cli_test(param_unknown 2 -e "command line: error: unknown parameter 'nosuch'" -- ${BIN} --param nosuch=1 --periods 2)
-network_cli_test(param_out_of_range 2 -e "command line: error: --param M=-5 is out of range \\(expected 0 .. 1000000\\)" -- ${BIN} --param M=-5)
+network_cli_test(param_unknown 2 -e "^t800emu: error: unknown parameter 'nosuch'$" -- ${BIN} --param nosuch=1 --periods 2)
+network_cli_test(param_out_of_range 2 -e "^t800emu: error: --param M=-5 is out of range \\(expected 0 .. 1000000\\)$" -- ${BIN} --param M=-5)
 network_cli_test(param_not_pair 2 -e "--param 'm1' is not NAME=VALUE" -- ${BIN} --param m1)

@@ -21,6 +21,17 @@ AtomicFile::~AtomicFile() { discard(); }
 
 bool AtomicFile::open(const std::string& path, std::string& error) {
   discard();
+  if (path.empty()) {
+    error = "cannot write a file with an empty name";
+    return false;
+  }
+  // A folder is refused here, before any work: the temporary file would be created beside or
+  // inside it and only the rename would fail ("dir/" gave "Not a directory").
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    error = fmt::format("cannot write {}: {}", path, std::strerror(EISDIR));
+    return false;
+  }
   path_ = path;
   tmp_ = path + ".t800emu-tmp";
   errno = 0;

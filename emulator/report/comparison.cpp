@@ -48,12 +48,23 @@ std::string conclusion(const std::vector<ComparedRun>& runs) {
   for (const auto& c : runs) by_latency.push_back(&c);
   std::stable_sort(by_latency.begin(), by_latency.end(),
                    [](const ComparedRun* a, const ComparedRun* b) { return a->run.latency_worst_us < b->run.latency_worst_us; });
+  // Latencies are whole picoseconds converted alike, so equal ones compare equal: a tie, not
+  // "1.00x faster".
+  std::vector<std::string> fastest;
+  std::size_t next = 0;
+  while (next < by_latency.size() && by_latency[next]->run.latency_worst_us == by_latency.front()->run.latency_worst_us) {
+    fastest.push_back(short_name(by_latency[next++]->run.topology));
+  }
   const auto& best = *by_latency.front();
-  out += fmt::format("; fastest is {} ({:.1f} us worst latency)", short_name(best.run.topology), best.run.latency_worst_us);
-  if (by_latency.size() > 1) {
-    const auto& next = *by_latency[1];
-    out += fmt::format(", {:.2f}x faster than {} ({:.1f} us)", next.run.latency_worst_us / best.run.latency_worst_us,
-                       short_name(next.run.topology), next.run.latency_worst_us);
+  if (fastest.size() == 1) {
+    out += fmt::format("; fastest is {} ({:.1f} us worst latency)", fastest.front(), best.run.latency_worst_us);
+  } else {
+    out += fmt::format("; fastest is a tie between {} ({:.1f} us worst latency)", list(fastest), best.run.latency_worst_us);
+  }
+  if (next < by_latency.size()) {
+    const auto& after = *by_latency[next];
+    out += fmt::format(", {:.2f}x faster than {} ({:.1f} us)", after.run.latency_worst_us / best.run.latency_worst_us,
+                       short_name(after.run.topology), after.run.latency_worst_us);
   }
   return out;
 }
@@ -64,13 +75,20 @@ std::string format_comparison_text(const std::vector<ComparedRun>& runs) {
   const auto& first = runs.front().run;
   out += fmt::format("t800emu {} - compare ({}{}speedup relative to {})\n\n", first.version, first.description,
                      first.description.empty() ? "" : "; ", short_name(first.topology));
-  out += fmt::format("{:<16} {:<9} {:>5}  {:>12}  {:>12}  {:>10}  {:>13}  {:>8}  {:>7}\n", "topology", "program", "cpus",
-                     "latency (us)", "mean (us)", "periods/s", "deadline", "speedup", "comm.");
+  // The name columns are as wide as their longest entry (at least the header's), so a long file
+  // name pushes the table right instead of breaking its columns.
+  std::size_t name_width = 15, program_width = 8;
+  for (const auto& c : runs) {
+    name_width = std::max(name_width, short_name(c.run.topology).size());
+    program_width = std::max(program_width, c.run.program.size());
+  }
+  out += fmt::format("{:<{}}  {:<{}}  {:>5}  {:>12}  {:>12}  {:>10}  {:>13}  {:>8}  {:>7}\n", "topology", name_width, "program",
+                     program_width, "cpus", "latency (us)", "mean (us)", "periods/s", "deadline", "speedup", "comm.");
   for (const auto& c : runs) {
     const auto& r = c.run;
-    out += fmt::format("{:<16} {:<9} {:>5}  {:>12.3f}  {:>12.3f}  {:>10.0f}  {:>13}  {:>7.3f}x  {:>6.1f}%\n",
-                       short_name(r.topology), r.program, r.processors.size(), r.latency_worst_us, r.latency_mean_us,
-                       r.throughput_per_s,
+    out += fmt::format("{:<{}}  {:<{}}  {:>5}  {:>12.3f}  {:>12.3f}  {:>10.0f}  {:>13}  {:>7.3f}x  {:>6.1f}%\n",
+                       short_name(r.topology), name_width, r.program, program_width, r.processors.size(), r.latency_worst_us,
+                       r.latency_mean_us, r.throughput_per_s,
                        r.deadline_misses == 0 ? fmt::format("met {}", r.periods)
                                               : fmt::format("missed {}/{}", r.deadline_misses, r.periods),
                        c.speedup, 100 * r.communication_share);

@@ -20,6 +20,9 @@ network_cli_test(compare_table 0 -o "^single\\.top +single +1 " -o "^farm7\\.top
 network_cli_test(compare_one_file 2 -e "compare takes two or more topology files, got 1" -- ${BIN} compare ${TOP}/single.top)
 network_cli_test(compare_bad_file 2 -e "worker_gap\\.top:[0-9]+:[0-9]+: .*worker\\[1\\]"
                  -- ${BIN} compare ${TOP}/single.top ${CMAKE_CURRENT_SOURCE_DIR}/bad/worker_gap.top)
+# (";" would split the CMake argument: "." stands for it)
+network_cli_test(compare_tie 0 -o "^conclusion: none meets its deadline. fastest is a tie between farm7\\.top and farm64\\.top "
+                 -- ${BIN} compare ${TOP}/farm7.top ${TOP}/farm64.top --periods 3)
 network_cli_test(run_farm 0 -o "program farm" -o "^link master\\.link2 -> worker\\[0\\]\\.link1 at 20 Mbit/s" -o "^communication "
                  -- ${BIN} run ${TOP}/farm3.top --periods 5)
 # Farm topologies that do not fit the program: exit 2 with the file, line and column.

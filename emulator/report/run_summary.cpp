@@ -78,7 +78,9 @@ std::string format_text(const RunSummary& s, Detail detail) {
                        100 * p.busy_share, 100 * p.busy_high_share, 100 * (1 - p.busy_share), p.preemptions, p.timeslices));
     }
     for (const auto& l : s.links) {
-      line(fmt::format("link {} at {} Mbit/s: {} bytes, busy {:.2f}%", l.name, l.mbit_per_s, l.bytes, 100 * l.busy_share));
+      // A direction that moved no data but was busy carried acknowledges of the other way's bytes.
+      line(fmt::format("link {} at {} Mbit/s: {} bytes, busy {:.2f}%{}", l.name, l.mbit_per_s, l.bytes, 100 * l.busy_share,
+                       l.bytes == 0 && l.busy_share > 0 ? " (acknowledges only, of the bytes sent the other way)" : ""));
     }
   }
   if (!s.links.empty()) {

@@ -2,7 +2,8 @@
 # moves the bytes its layout says, farm topologies that cannot be built are refused, the
 # classic deadlocks are reported, and `t800emu compare` works from the command line.
 add_executable(networks_tests main.cpp mapping_tests.cpp farm_tests.cpp deadlock_tests.cpp compare_tests.cpp graph_tests.cpp
-                              error_kind_tests.cpp probe_tests.cpp switch_differential_tests.cpp)
+                              error_kind_tests.cpp probe_tests.cpp switch_differential_tests.cpp
+                              report_text_tests.cpp)
 target_link_libraries(networks_tests PRIVATE t800emu_app Catch2::Catch2)
 target_compile_definitions(networks_tests PRIVATE T800EMU_TOPOLOGY_DIR="${PROJECT_SOURCE_DIR}/topologies"
                                                   T800EMU_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad")
@@ -20,6 +21,11 @@ network_cli_test(compare_table 0 -o "^single\\.top +single +1 " -o "^farm7\\.top
 network_cli_test(compare_one_file 2 -e "compare takes two or more topology files, got 1" -- ${BIN} compare ${TOP}/single.top)
 network_cli_test(compare_bad_file 2 -e "worker_gap\\.top:[0-9]+:[0-9]+: .*worker\\[1\\]"
                  -- ${BIN} compare ${TOP}/single.top ${CMAKE_CURRENT_SOURCE_DIR}/bad/worker_gap.top)
+# The pipeline's stages only send forward: the backward directions carry the acknowledges.
+network_cli_test(run_pipeline_acks_only 0
+                 -o "^link level\\[0\\]\\.link2 -> level\\[1\\]\\.link1 at 20 Mbit/s: [1-9][0-9]* bytes, busy [0-9.]+%$"
+                 -o "^link level\\[1\\]\\.link1 -> level\\[0\\]\\.link2 at 20 Mbit/s: 0 bytes, busy [0-9.]+% \\(acknowledges only, of the bytes sent the other way\\)$"
+                 -- ${BIN} run ${TOP}/pipeline4.top --periods 5)
 # (";" would split the CMake argument: "." stands for it)
 network_cli_test(compare_tie 0 -o "^conclusion: none meets its deadline. fastest is a tie between farm7\\.top and farm64\\.top "
                  -- ${BIN} compare ${TOP}/farm7.top ${TOP}/farm64.top --periods 3)

@@ -50,7 +50,10 @@ struct ControllerShape {
   std::string outputs_name = "torques";
   std::string output_name = "torque";  // one of them
   std::string output_unit = "N m";
-  // A published measurement per level and in all, for the report's comparison column.
+  // A published measurement per level and in all, for the report's comparison column. It was
+  // taken on one T800 at 20 MHz in on-chip memory (the paper's §4.3), so the mappings show it only
+  // for a run set up the same way (program single on such a processor), never for a farm's or a
+  // pipeline's level times, which it does not measure.
   std::vector<double> reference_level_us;
   std::optional<double> reference_total_us;
 

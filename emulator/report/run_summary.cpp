@@ -40,18 +40,28 @@ std::string format_text(const RunSummary& s, Detail detail) {
   if (!s.levels.empty()) {
     const bool mixed = s.level_timer == "mixed";
     const std::string timer = mixed ? "timer" : s.level_timer;
-    line(fmt::format("level   {} (mean)   ticks     exact      {:>7}    difference ({} - {})", timer, s.reference_name, timer,
-                     s.reference_name));
+    // The reference and difference columns only where the reference gives a figure (the paper's
+    // are for one T800-20 in on-chip memory): an empty column would read as a comparison.
+    bool referenced = s.reference_total_us.has_value();
+    for (const auto& l : s.levels) referenced = referenced || l.reference_us.has_value();
+    if (referenced) {
+      line(fmt::format("level   {} (mean)   ticks     exact      {:>7}    difference ({} - {})", timer, s.reference_name, timer,
+                       s.reference_name));
+    } else {
+      line(fmt::format("level   {} (mean)   ticks     exact", timer));
+    }
+    const auto reference = [&](double emulated, std::optional<double> figure) {
+      if (!referenced) return std::string();
+      return fmt::format("  {:>6}   {}", figure ? fmt::format("{:.0f} us", *figure) : "", diff_text(emulated, figure));
+    };
     for (const auto& l : s.levels) {
-      std::string row = fmt::format("{:<7} {:>10.3f} us   {:>3}..{:<3}  {:>8.3f} us  {:>6}   {}", l.level, l.timer_us_mean,
-                                    l.ticks_min, l.ticks_max, l.exact_us_mean,
-                                    l.reference_us ? fmt::format("{:.0f} us", *l.reference_us) : "", diff_text(l.timer_us_mean, l.reference_us));
+      std::string row = fmt::format("{:<7} {:>10.3f} us   {:>3}..{:<3}  {:>8.3f} us{}", l.level, l.timer_us_mean, l.ticks_min,
+                                    l.ticks_max, l.exact_us_mean, reference(l.timer_us_mean, l.reference_us));
       if (mixed) row += fmt::format("  (read with {})", l.timer);
       line(row);
     }
-    line(fmt::format("{:<7} {:>10.3f} us   {:>8}  {:>8.3f} us  {:>6}   {}", "total", s.total_timer_us, "",
-                     s.total_exact_us, s.reference_total_us ? fmt::format("{:.0f} us", *s.reference_total_us) : "",
-                     diff_text(s.total_timer_us, s.reference_total_us)));
+    line(fmt::format("{:<7} {:>10.3f} us   {:>8}  {:>8.3f} us{}", "total", s.total_timer_us, "", s.total_exact_us,
+                     reference(s.total_timer_us, s.reference_total_us)));
     line("");
   }
   if (s.periodic) {

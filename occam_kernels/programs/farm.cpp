@@ -337,7 +337,7 @@ class FarmProgram final : public session::ProgramInstance {
                                                                      op.name, kFarmMaxValues));
       }
     }
-    describe_record(shape_, levels_.size(), ctx.record);
+    describe_record(shape_, levels_.size(), ctx.record, false);
     const net::PlaceSpec* master = nullptr;
     std::vector<const net::PlaceSpec*> workers;
     for (const auto& p : topology.places) {

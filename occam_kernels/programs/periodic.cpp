@@ -73,10 +73,13 @@ bool PeriodLoop::end_iteration() {
 
 occam::Priority priority_of(net::Priority p) { return p == net::Priority::high ? occam::Priority::high : occam::Priority::low; }
 
-void describe_record(const program::ControllerShape& shape, std::size_t levels, program::ProgramRecord& record) {
+void describe_record(const program::ControllerShape& shape, std::size_t levels, program::ProgramRecord& record,
+                     bool measured_as_reference) {
   record.resize_levels(levels);
-  for (std::size_t i = 0; i < levels && i < shape.reference_level_us.size(); ++i) record.levels[i].reference_us = shape.reference_level_us[i];
-  record.reference_total_us = shape.reference_total_us;
+  if (measured_as_reference) {
+    for (std::size_t i = 0; i < levels && i < shape.reference_level_us.size(); ++i) record.levels[i].reference_us = shape.reference_level_us[i];
+    record.reference_total_us = shape.reference_total_us;
+  }
   record.outputs_name = shape.outputs_name;
   record.output_name = shape.output_name;
   record.output_unit = shape.output_unit;

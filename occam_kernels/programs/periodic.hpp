@@ -94,8 +94,10 @@ sim::Task plant_process(occam::Process& p, std::unique_ptr<program::Plant>* plan
 
 occam::Priority priority_of(net::Priority p);
 
-// The record's levels, outputs and reference column from the controller's shape.
-void describe_record(const program::ControllerShape& shape, std::size_t levels, program::ProgramRecord& record);
+// The record's levels and outputs from the controller's shape, and its reference column if the
+// run is set up as the reference was measured (ControllerShape::reference_level_us).
+void describe_record(const program::ControllerShape& shape, std::size_t levels, program::ProgramRecord& record,
+                     bool measured_as_reference);
 
 // The sensors and actuators of a controller mapping and the plant behind them, in the environment.
 template <class F>

@@ -146,7 +146,7 @@ class PipelineProgram final : public session::ProgramInstance {
         throw net::TopologyError(ctx.topology.program_where, fmt::format("program pipeline needs: PLACE stage[{}] ON <node>", k + 1));
       }
     }
-    describe_record(shape_, n, ctx.record);
+    describe_record(shape_, n, ctx.record, false);
     for (std::size_t h = 0; h + 1 < n; ++h) {
       channels_.push_back(std::make_unique<ValueChannel<F>>(fmt::format("hop[{}]", h + 1),
                                                             message_bytes(hops_[h].size(), sizeof(F), places[h + 1]->where)));

@@ -473,3 +473,39 @@ TEST_CASE("CLI --output with an empty name: exit 2 saying so, before any emulati
   CHECK(r.out.empty());
   CHECK(r.err == "t800emu: error: cannot write a file with an empty name\n");
 }
+
+namespace {
+// A copy of single.top with its NODE line replaced.
+fs::path single_with_node(const TempDir& dir, const std::string& node_line) {
+  std::string text = read_file(kSingleTop);
+  const auto at = text.find("NODE cpu : T800 SPEED 20 MEMORY onchip");
+  REQUIRE(at != std::string::npos);
+  text.replace(at, std::string("NODE cpu : T800 SPEED 20 MEMORY onchip").size(), node_line);
+  const fs::path file = dir.path / "variant.top";
+  std::ofstream(file) << text;
+  return file;
+}
+
+bool has_paper_column(const std::vector<std::string>& args) {
+  auto text_args = args;
+  text_args.insert(text_args.end(), {"--periods", "2"});
+  const Result text = run(text_args);
+  REQUIRE(text.code == 0);
+  const bool in_text = text.out.find("paper") != std::string::npos;
+  text_args.insert(text_args.end(), {"--format", "json"});
+  const json j = parse_report(run(text_args));
+  const bool in_json = j["levels"][0]["paper_us"].is_number() && j["paper_total_us"].is_number();
+  CHECK(in_text == in_json);
+  return in_text && in_json;
+}
+}  // namespace
+
+TEST_CASE("the paper column is shown only for a run set up as the paper measured: one T800-20, on-chip RAM", "[cli][paper]") {
+  const TempDir dir;
+  CHECK(has_paper_column({"run", kSingleTop}));
+  CHECK(has_paper_column({"run", kSingleTop, "--precision", "REAL64"}));  // another reading of the same program
+  CHECK_FALSE(has_paper_column({"run", single_with_node(dir, "NODE cpu : T800 SPEED 30 MEMORY onchip").string()}));
+  CHECK_FALSE(has_paper_column({"run", single_with_node(dir, "NODE cpu : T800 SPEED 20 MEMORY external WAIT 0").string()}));
+  CHECK_FALSE(has_paper_column({"run", std::string(T800EMU_TOPOLOGY_DIR) + "/farm3.top"}));
+  CHECK_FALSE(has_paper_column({"run", std::string(T800EMU_TOPOLOGY_DIR) + "/pipeline4.top"}));
+}

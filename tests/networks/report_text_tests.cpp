@@ -1,5 +1,5 @@
-// The run report's text where it depends on what the run measured: a link direction that carried
-// only acknowledges says so.
+// The run report's text where it depends on what the run measured: the reference column only
+// when there is a reference figure, and a link direction that carried only acknowledges says so.
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -21,6 +21,26 @@ RunSummary two_levels() {
   return s;
 }
 }  // namespace
+
+TEST_CASE("a report without reference figures has no paper or difference column", "[report]") {
+  const std::string text = format_text(two_levels());
+  CHECK(text.find("\nlevel   timer 0 (mean)   ticks     exact\n") != std::string::npos);
+  CHECK(text.find("\n1          100.500 us   100..101   100.500 us\n") != std::string::npos);
+  CHECK(text.find("\ntotal      120.500 us              120.500 us\n") != std::string::npos);
+  CHECK(text.find("paper") == std::string::npos);
+  CHECK(text.find("difference") == std::string::npos);
+}
+
+TEST_CASE("a report with reference figures shows them and the difference", "[report]") {
+  RunSummary s = two_levels();
+  s.levels[0].reference_us = 98;  // level 2 has none: its cells stay blank
+  s.reference_total_us = 132;
+  const std::string text = format_text(s);
+  CHECK(text.find("\nlevel   timer 0 (mean)   ticks     exact        paper    difference (timer 0 - paper)\n") != std::string::npos);
+  // 100.5 - 98 = +2.5 us, 2.5 / 98 = +2.6%; 120.5 - 132 = -11.5 us, -11.5 / 132 = -8.7%
+  CHECK(text.find("\n1          100.500 us   100..101   100.500 us   98 us   +2.5 us (+2.6%)\n") != std::string::npos);
+  CHECK(text.find("\ntotal      120.500 us              120.500 us  132 us   -11.5 us (-8.7%)\n") != std::string::npos);
+}
 
 TEST_CASE("a link direction that carried only acknowledges says so", "[report]") {
   RunSummary s = two_levels();

@@ -61,6 +61,14 @@ struct Journal final : occam::Probe {
   }
 };
 
+// An event's field, or null where the event has none (a const json's operator[] may not be
+// asked for a missing key: nlohmann asserts in a debug build, and it is undefined otherwise).
+const nlohmann::json& field(const nlohmann::json& e, const char* key) {
+  static const nlohmann::json none;
+  const auto it = e.find(key);
+  return it != e.end() ? *it : none;
+}
+
 std::int64_t ps(const nlohmann::json& us) { return std::llround(us.get<double>() * 1e6); }
 
 // A slice on a track: (tid, name, start ps, end ps).
@@ -97,14 +105,14 @@ void check_trace_holds_journal(const nlohmann::json& trace, const Journal& j, co
   std::vector<std::tuple<std::int64_t, std::int64_t, std::int64_t, std::uint64_t, std::uint32_t, std::string>> packets;
   std::vector<std::tuple<std::string, std::string, std::int64_t>> marks;
   for (const auto& e : trace["traceEvents"]) {
-    if (e["ph"] == "X" && e["pid"] == 1) {
-      slices.emplace_back(e["tid"].get<std::int64_t>(), e["name"].get<std::string>(), ps(e["ts"]), ps(e["ts"]) + ps(e["dur"]));
+    if (field(e, "ph") == "X" && field(e, "pid") == 1) {
+      slices.emplace_back(field(e, "tid").get<std::int64_t>(), field(e, "name").get<std::string>(), ps(field(e, "ts")), ps(field(e, "ts")) + ps(field(e, "dur")));
     }
-    if (e["ph"] == "X" && e["pid"] == 2) {
-      packets.emplace_back(e["tid"].get<std::int64_t>(), ps(e["ts"]), ps(e["ts"]) + ps(e["dur"]), e["args"]["message"].get<std::uint64_t>(),
-                           e["args"]["byte"].get<std::uint32_t>(), e["name"].get<std::string>());
+    if (field(e, "ph") == "X" && field(e, "pid") == 2) {
+      packets.emplace_back(field(e, "tid").get<std::int64_t>(), ps(field(e, "ts")), ps(field(e, "ts")) + ps(field(e, "dur")), field(e, "args")["message"].get<std::uint64_t>(),
+                           field(e, "args")["byte"].get<std::uint32_t>(), field(e, "name").get<std::string>());
     }
-    if (e["ph"] == "i") marks.emplace_back(e["name"].get<std::string>(), e["args"]["process"].get<std::string>(), ps(e["ts"]));
+    if (field(e, "ph") == "i") marks.emplace_back(field(e, "name").get<std::string>(), field(e, "args")["process"].get<std::string>(), ps(field(e, "ts")));
   }
   const auto want = expected_slices(j, t.layout, end);
   CHECK(slices.size() == want.size());
@@ -234,15 +242,15 @@ TEST_CASE("a Chrome trace of a word between two processors holds each switch, pa
   // The four bytes and their acks, and the three tracks groups named.
   std::size_t packets = 0, names = 0;
   for (const auto& e : json["traceEvents"]) {
-    if (e["ph"] == "X" && e["pid"] == 2) ++packets;
-    if (e["ph"] == "M" && e["name"] == "process_name") ++names;
+    if (field(e, "ph") == "X" && field(e, "pid") == 2) ++packets;
+    if (field(e, "ph") == "M" && field(e, "name") == "process_name") ++names;
   }
   CHECK(packets == 8);
   CHECK(names == 3);
   // One flow, the message, from a to b.
   std::vector<std::string> flows;
   for (const auto& e : json["traceEvents"]) {
-    if (e["cat"] == "message") flows.push_back(e["ph"].get<std::string>() + " " + std::to_string(e["tid"].get<int>()));
+    if (field(e, "cat") == "message") flows.push_back(field(e, "ph").get<std::string>() + " " + std::to_string(field(e, "tid").get<int>()));
   }
   CHECK(flows == std::vector<std::string>{"s 1", "f 2"});
 }
@@ -270,8 +278,8 @@ TEST_CASE("a Chrome trace of a shipped run holds every switch, packet, mark, per
     REQUIRE(mark_times["sample"].size() == 3);
     std::vector<std::tuple<std::string, std::int64_t, std::int64_t, std::int64_t>> spans, expected;  // name, period, start, end
     for (const auto& e : json["traceEvents"]) {
-      if (e["ph"] == "X" && e["pid"] == 3) {
-        spans.emplace_back(e["name"], e["args"]["period"], ps(e["ts"]), ps(e["ts"]) + ps(e["dur"]));
+      if (field(e, "ph") == "X" && field(e, "pid") == 3) {
+        spans.emplace_back(field(e, "name"), field(e, "args")["period"], ps(field(e, "ts")), ps(field(e, "ts")) + ps(field(e, "dur")));
       }
     }
     const auto& samples = mark_times["sample"];
@@ -312,11 +320,11 @@ TEST_CASE("a window of periods (--trace-periods) keeps its periods only: from it
   CHECK(from == samples[1]);  // period 2's sample
   CHECK(to == samples[3]);    // period 4's
   for (const auto& e : json["traceEvents"]) {
-    if (e["ph"] == "M" || e["cat"] == "message") continue;
+    if (field(e, "ph") == "M" || field(e, "cat") == "message") continue;
     CAPTURE(e.dump());
-    CHECK(ps(e["ts"]) >= from);
-    if (e["ph"] == "X" && e["pid"] != 2) CHECK(ps(e["ts"]) + ps(e["dur"]) <= to);  // packets may end past it
-    if (e["ph"] == "X" && e["pid"] == 3) periods.insert(e["args"]["period"].get<std::int64_t>());
+    CHECK(ps(field(e, "ts")) >= from);
+    if (field(e, "ph") == "X" && field(e, "pid") != 2) CHECK(ps(field(e, "ts")) + ps(field(e, "dur")) <= to);  // packets may end past it
+    if (field(e, "ph") == "X" && field(e, "pid") == 3) periods.insert(field(e, "args")["period"].get<std::int64_t>());
   }
   CHECK(periods == std::set<std::int64_t>{2, 3});
 }

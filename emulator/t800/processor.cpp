@@ -54,18 +54,23 @@ bool Processor::start_burst(Process& p, bool direct) {
   burst_end_ = burst_start_ + clock_.cycles(cycles);
   // A direct switch: the burst runs to its end (no timeslice can cut it) and nothing in the
   // network comes first, so its end event would be the next to run: spend it now instead.
-  if (direct && direct_switches_ && !ending_instant_ && kernel_.may_transfer()) {
-    const bool timesliced = p.priority() == Priority::low && !ready_[1].empty() &&
-                            std::max(timeslice_deadline_, burst_start_) < burst_end_;
-    if (!timesliced && kernel_.try_advance(burst_end_)) {
-      kernel_.count_transfer();
-      account_burst();
-      return true;
-    }
+  if (direct && direct_switches_ && !ending_instant_ && kernel_.may_transfer() && advance_to_burst_end()) {
+    kernel_.count_transfer();
+    account_burst();
+    return true;
   }
   schedule_burst_end();
   return false;
 }
+
+sim::Time Processor::burst_stop() const {
+  if (current_->priority() == Priority::low && !ready_[1].empty()) {
+    return std::min(burst_end_, std::max(timeslice_deadline_, kernel_.now()));
+  }
+  return burst_end_;
+}
+
+bool Processor::advance_to_burst_end() { return burst_stop() == burst_end_ && kernel_.try_advance(burst_end_); }
 
 std::coroutine_handle<> Processor::switch_to_next() {
   if (dispatch_next(true)) return current_->resume_point();
@@ -76,10 +81,7 @@ std::coroutine_handle<> Processor::switch_to_next() {
 // low-priority process is waiting (t800-timing.md §5: timesliced at a j/lend after 1-2 periods;
 // the lazy scheme treats the deadline itself as that jump: docs/cost-model.md).
 void Processor::schedule_burst_end() {
-  sim::Time end = burst_end_;
-  if (current_->priority() == Priority::low && !ready_[1].empty()) {
-    end = std::min(end, std::max(timeslice_deadline_, kernel_.now()));
-  }
+  const sim::Time end = burst_stop();
   ++burst_epoch_;
   // on_instant_end decides for a burst started while it makes processes ready: one that ends
   // now it ends at once; with direct switches, it tries any other as a direct switch.
@@ -276,14 +278,7 @@ void Processor::on_instant_end(void* self, std::uint64_t) {
   cpu.ending_instant_ = false;
   woken.clear();
   if (!std::exchange(cpu.burst_deferred_, false) || !cpu.in_burst_) return;
-  const sim::Time now = cpu.kernel_.now();
-  if (cpu.burst_end_ == now) {
-    on_burst_end(&cpu, 0);
-    return;
-  }
-  const bool timesliced = cpu.current_->priority() == Priority::low && !cpu.ready_[1].empty() &&
-                          std::max(cpu.timeslice_deadline_, now) < cpu.burst_end_;
-  if (!timesliced && cpu.kernel_.try_advance(cpu.burst_end_)) {
+  if (cpu.burst_end_ == cpu.kernel_.now() || cpu.advance_to_burst_end()) {
     on_burst_end(&cpu, 0);
     return;
   }

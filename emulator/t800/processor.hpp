@@ -82,6 +82,12 @@ class Processor final : public occam::Scheduler {
   // dispatch_next(true), as the coroutine to transfer to.
   std::coroutine_handle<> switch_to_next();
   void schedule_burst_end();
+  // When the current burst's end event would run: at its end, or at the timeslice deadline (not
+  // before now) if another low-priority process waits.
+  sim::Time burst_stop() const;
+  // A direct switch's test: nothing cuts the burst short and nothing in the network comes
+  // before its end, so the clock moves there now (Kernel::try_advance) instead of by its event.
+  bool advance_to_burst_end();
   void interrupt_current();  // a high-priority process takes the CPU from a low-priority one
   void account_burst();
   // The probe's reports: out of line and cold, so that with the probe off each place that

@@ -1,5 +1,8 @@
 find_package(Catch2 REQUIRED)
 include(${Catch2_DIR}/Catch.cmake)
+# Catch2 v2's main() takes about 40 s to compile; build it once and link it into every suite.
+add_library(catch_main OBJECT support/catch_main.cpp)
+target_link_libraries(catch_main PUBLIC Catch2::Catch2)
 add_subdirectory(topology)
 add_subdirectory(link)
 add_subdirectory(costs)

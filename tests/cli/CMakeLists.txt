@@ -99,8 +99,8 @@ set_tests_properties(cli.driver_rejects_other_exit_code cli.driver_rejects_succe
 add_test(NAME cli.driver_accepts_nothing_written COMMAND ${EXPECT_EXIT} 2 -n -e "^bad$" -- sh -c "echo bad >&2; exit 2")
 
 # JSON report and --output
-add_executable(cli_tests main.cpp cli_tests.cpp)
-target_link_libraries(cli_tests PRIVATE t800emu_options nlohmann_json::nlohmann_json Catch2::Catch2)
+add_executable(cli_tests cli_tests.cpp)
+target_link_libraries(cli_tests PRIVATE t800emu_options nlohmann_json::nlohmann_json catch_main)
 target_compile_definitions(cli_tests PRIVATE T800EMU_BINARY="$<TARGET_FILE:t800emu>"
                                              T800EMU_TOPOLOGY_DIR="${PROJECT_SOURCE_DIR}/topologies")
 add_dependencies(cli_tests t800emu)

@@ -1,7 +1,6 @@
 # Tests of the emulator core: simulated time, the event kernel, the occam primitives (channels,
 # ALT, PAR, timers) and the T800 scheduler (priorities, preemption, timeslicing, speed grades).
 add_executable(core_tests
-  main.cpp
   helpers.cpp
   time_tests.cpp
   kernel_tests.cpp
@@ -15,6 +14,6 @@ add_executable(core_tests
   instant_memory_tests.cpp
   error_kind_tests.cpp
   latency_distribution_tests.cpp)
-target_link_libraries(core_tests PRIVATE t800emu_net Catch2::Catch2)
+target_link_libraries(core_tests PRIVATE t800emu_net catch_main)
 # Named "core.<test case>" so that `ctest -R core` selects this suite.
 catch_discover_tests(core_tests TEST_PREFIX "core.")

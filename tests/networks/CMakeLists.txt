@@ -1,10 +1,10 @@
 # Networks (issue 3): every mapping computes the single CPU's torques, the farm's protocol
 # moves the bytes its layout says, farm topologies that cannot be built are refused, the
 # classic deadlocks are reported, and `t800emu compare` works from the command line.
-add_executable(networks_tests main.cpp mapping_tests.cpp farm_tests.cpp deadlock_tests.cpp compare_tests.cpp graph_tests.cpp
+add_executable(networks_tests mapping_tests.cpp farm_tests.cpp deadlock_tests.cpp compare_tests.cpp graph_tests.cpp
                               error_kind_tests.cpp probe_tests.cpp switch_differential_tests.cpp trace_tests.cpp
                               report_text_tests.cpp pipeline_stage_tests.cpp)
-target_link_libraries(networks_tests PRIVATE t800emu_app Catch2::Catch2)
+target_link_libraries(networks_tests PRIVATE t800emu_app catch_main)
 target_compile_definitions(networks_tests PRIVATE T800EMU_TOPOLOGY_DIR="${PROJECT_SOURCE_DIR}/topologies"
                                                   T800EMU_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad")
 catch_discover_tests(networks_tests)

@@ -1,8 +1,8 @@
 # Pictures (docs/pictures.md): the layout worked out by hand (picture_tests), the command line's
 # --svg and --html, and each picture rendered in a real browser, headless Chromium from Debian
 # (tools/install-deps.sh installs it), the PNG checked for its size, ink and colours.
-add_executable(picture_tests main.cpp picture_tests.cpp)
-target_link_libraries(picture_tests PRIVATE t800emu_picture Catch2::Catch2)
+add_executable(picture_tests picture_tests.cpp)
+target_link_libraries(picture_tests PRIVATE t800emu_picture catch_main)
 catch_discover_tests(picture_tests)
 
 set(EXPECT_EXIT sh ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.sh)

@@ -262,7 +262,7 @@ std::string cost_table_text() {
 
 std::string parameter_row(const program::ParameterSpec& p) {
   std::string def = !p.default_shown.empty() ? p.default_shown
-                    : p.default_value + (p.unit.empty() || p.kind == program::ParameterSpec::Kind::choice ? "" : " " + p.unit);
+                    : p.default_value + (p.unit.empty() || p.kind == program::ParameterSpec::Kind::choice || p.kind == program::ParameterSpec::Kind::text ? "" : " " + p.unit);
   return fmt::format("    {:<14} {:<26} default {:<12} {}\n", p.name, p.range_text(), def, p.doc);
 }
 
@@ -271,10 +271,13 @@ nlohmann::ordered_json parameters_json(const std::vector<program::ParameterSpec>
   for (const auto& p : specs) {
     nlohmann::ordered_json o;
     o["name"] = p.name;
-    o["kind"] = p.kind == program::ParameterSpec::Kind::number ? "number" : p.kind == program::ParameterSpec::Kind::count ? "count" : "choice";
+    o["kind"] = p.kind == program::ParameterSpec::Kind::number ? "number"
+                : p.kind == program::ParameterSpec::Kind::count  ? "count"
+                : p.kind == program::ParameterSpec::Kind::text   ? "text"
+                                                                 : "choice";
     o["unit"] = p.unit;
     if (p.kind == program::ParameterSpec::Kind::choice) o["choices"] = p.choices;
-    else {
+    else if (p.kind != program::ParameterSpec::Kind::text) {
       o["minimum"] = p.minimum;
       o["maximum"] = p.maximum;
     }

@@ -122,6 +122,13 @@ class Channel final : public ChannelBase {
    private:
     T value_;
   };
+  // c ! register: the message is read when the reader takes it, not when the output starts, so
+  // a reader arriving later gets what the register holds then (a device register: the
+  // environment's sensors, whose latest sample a late controller reads).
+  class OutputFrom final : public Exchange {
+   public:
+    OutputFrom(Channel& c, Process& p, const T& reg, std::uint32_t bytes) : Exchange(c, p, bytes, true) { src_ = &reg; }
+  };
   class Input final : public Exchange {
    public:
     Input(Channel& c, Process& p, T& dst, std::uint32_t bytes) : Exchange(c, p, bytes, false) { dst_ = &dst; }
@@ -129,6 +136,7 @@ class Channel final : public ChannelBase {
 
   Output out(Process& p, T value) { return Output(*this, p, std::move(value), message_bytes()); }
   Input in(Process& p, T& dst) { return Input(*this, p, dst, message_bytes()); }
+  OutputFrom out_from(Process& p, const T& reg) { return OutputFrom(*this, p, reg, message_bytes()); }
   // A communication of the first `bytes` of T (at most message_bytes()).
   Output out(Process& p, T value, std::uint32_t bytes) { return Output(*this, p, std::move(value), bytes); }
   Input in(Process& p, T& dst, std::uint32_t bytes) { return Input(*this, p, dst, bytes); }

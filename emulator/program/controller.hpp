@@ -80,15 +80,22 @@ class ControllerInstance {
   virtual void shift_history() = 0;
 };
 
-// The environment side: the robot and its trajectory. Plain C++, no emulated cost.
+// The environment side: the robot and its trajectory. Plain C++, no emulated cost. The
+// environment (kernels/programs/periodic.hpp) integrates it to each sampling instant and to each
+// instant an output message arrives, so the network's latency acts on the robot; with
+// ideal_timing() it instead applies each period's outputs at its sample's instant, over the
+// period (the textbook simulation), whatever the latency.
 class Plant {
  public:
   virtual ~Plant() = default;
-  // The sample message's values for period k at time t (shape().sample order).
-  virtual void sample(std::uint64_t k, double t, std::span<double> values) = 0;
-  // The outputs of the period, applied until the next (shape().outputs order).
-  virtual void apply(std::span<const double> outputs, double dt) = 0;
-  // Metrics into the record (tracking error, ...), called after each period.
+  virtual bool ideal_timing() const { return false; }
+  // Integrates up to t (from the run's start), the outputs held.
+  virtual void advance_to(sim::Time t) = 0;
+  // The sample message's values at the plant's present time (shape().sample order).
+  virtual void sample(std::span<double> values) = 0;
+  // Outputs (shape().outputs order) applied from the plant's present time until the next.
+  virtual void hold(std::span<const double> outputs) = 0;
+  // Metrics into the record (tracking error, ...), called when the run's outputs are all in.
   virtual void observe(ProgramRecord&) const {}
 };
 

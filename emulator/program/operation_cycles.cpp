@@ -17,7 +17,7 @@ std::vector<std::uint64_t> operation_cycles(const Controller& controller, const 
   const auto measure = [&](auto instance) {
     auto plant = controller.plant(values, period_s);
     std::vector<double> sample(shape.sample.size());
-    plant->sample(0, 0.0, sample);
+    plant->sample(sample);  // the robot where it starts
     for (std::size_t i = 0; i < sample.size(); ++i) {
       instance->preset(shape.sample[i], static_cast<decltype(instance->value(0))>(sample[i]));
     }

@@ -51,6 +51,9 @@ void parse_into(const ParameterSpec& spec, const ParameterSetting& s, double& nu
       number = static_cast<double>(v);
       break;
     }
+    case ParameterSpec::Kind::text:
+      text = s.value;
+      break;
     case ParameterSpec::Kind::choice: {
       for (const auto& c : spec.choices) {
         if (c == s.value) {
@@ -96,7 +99,17 @@ ParameterSpec ParameterSpec::choice(std::string name, std::vector<std::string> c
   return p;
 }
 
+ParameterSpec ParameterSpec::text(std::string name, std::string def, std::string doc) {
+  ParameterSpec p;
+  p.name = std::move(name);
+  p.kind = Kind::text;
+  p.default_value = std::move(def);
+  p.doc = std::move(doc);
+  return p;
+}
+
 std::string ParameterSpec::range_text() const {
+  if (kind == Kind::text) return "text";
   if (kind == Kind::choice) {
     std::string out;
     for (const auto& c : choices) out += (out.empty() ? "" : " | ") + c;

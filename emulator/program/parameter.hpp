@@ -13,7 +13,7 @@
 namespace t800emu::program {
 
 struct ParameterSpec {
-  enum class Kind { number, count, choice };
+  enum class Kind { number, count, choice, text };  // text: any string (a file name, a list)
   std::string name;
   Kind kind = Kind::number;
   std::string unit;                  // "kg", "us", "" for none
@@ -27,6 +27,7 @@ struct ParameterSpec {
   static ParameterSpec count(std::string name, std::string unit, std::uint64_t lo, std::uint64_t hi, std::string def,
                              std::string doc);
   static ParameterSpec choice(std::string name, std::vector<std::string> choices, std::string def, std::string doc);
+  static ParameterSpec text(std::string name, std::string def, std::string doc);
   // "1 .. 100000000", "REAL32 | REAL64", for listings and messages.
   std::string range_text() const;
 };
@@ -45,6 +46,7 @@ class ParameterValues {
   double number(std::string_view name) const;
   std::uint64_t count(std::string_view name) const;
   const std::string& choice(std::string_view name) const;
+  const std::string& text(std::string_view name) const { return choice(name); }
   bool is(std::string_view name, std::string_view choice_value) const { return choice(name) == choice_value; }
   // Whether the user set it (not the default), and where.
   const net::SourceLocation* set_at(std::string_view name) const;

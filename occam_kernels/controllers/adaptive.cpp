@@ -6,7 +6,7 @@
 
 #include "occam_kernels/controllers/compile_options.hpp"
 #include "occam_kernels/maths/inmos_maths.hpp"
-#include "occam_kernels/robot/arm_plant.hpp"
+#include "occam_kernels/robot/plant_settings.hpp"
 
 namespace t800emu::kernels {
 namespace {
@@ -201,7 +201,7 @@ std::string AdaptiveController::doc() const {
 
 std::vector<program::ParameterSpec> AdaptiveController::parameters() const {
   using program::ParameterSpec;
-  return {
+  std::vector<ParameterSpec> out{
       ParameterSpec::choice("robot", kPlanarArms, "slotine-li", "the arm (planar 2-DOF: the regressor is theirs)"),
       ParameterSpec::choice("precision", {"REAL32", "REAL64"}, "REAL32", "the REAL type of every variable and constant"),
       ParameterSpec::choice("error.checks", {"on", "off"}, "on", "occam's default error mode: fpchkerr after each REAL assignment"),
@@ -210,6 +210,9 @@ std::vector<program::ParameterSpec> AdaptiveController::parameters() const {
       ParameterSpec::number("gamma.scale", "", 0, 1e6, "1",
                             "times Example 9.2's adaptation gains Gamma = diag(0.03, 0.05, 0.1, 0.3), and 0.3 for the two gravity terms"),
   };
+  const auto plant = plant_parameters();
+  out.insert(out.end(), plant.begin(), plant.end());
+  return out;
 }
 
 void AdaptiveController::check(const program::ParameterValues& v, const net::Topology& t) const {
@@ -257,7 +260,8 @@ std::unique_ptr<program::ControllerInstance<double>> AdaptiveController::create_
 }
 
 std::unique_ptr<program::Plant> AdaptiveController::plant(const program::ParameterValues& v, double) const {
-  return std::make_unique<RobotArmPlant>(robot_model(v.choice("robot")));
+  const RobotModel robot = robot_model(v.choice("robot"));
+  return make_plant(robot, home_sine(robot), v);
 }
 
 }  // namespace t800emu::kernels

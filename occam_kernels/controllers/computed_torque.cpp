@@ -4,7 +4,7 @@
 
 #include "occam_kernels/controllers/compile_options.hpp"
 #include "occam_kernels/controllers/planar_closed_form.hpp"
-#include "occam_kernels/robot/arm_plant.hpp"
+#include "occam_kernels/robot/plant_settings.hpp"
 
 namespace t800emu::kernels {
 
@@ -63,6 +63,8 @@ std::vector<ParameterSpec> RobotController::parameters() const {
       out.push_back(ParameterSpec::number("phi", "rad/s", 1e-6, 1e6, "0.05", "the boundary layer's width"));
       break;
   }
+  const auto plant = plant_parameters();
+  out.insert(out.end(), plant.begin(), plant.end());
   return out;
 }
 
@@ -132,7 +134,8 @@ std::unique_ptr<program::ControllerInstance<double>> RobotController::create_rea
 }
 
 std::unique_ptr<program::Plant> RobotController::plant(const program::ParameterValues& v, double) const {
-  return std::make_unique<RobotArmPlant>(robot(v));
+  const RobotModel model = robot(v);
+  return make_plant(model, home_sine(model), v);
 }
 
 }  // namespace t800emu::kernels

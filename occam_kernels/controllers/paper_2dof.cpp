@@ -7,6 +7,8 @@
 
 #include "occam_kernels/controllers/operations.hpp"
 #include "occam_kernels/controllers/paper_reference.hpp"
+#include "occam_kernels/robot/plant_settings.hpp"
+#include "occam_kernels/robot/robot_model.hpp"
 #include "occam_kernels/robot/robot_plant.hpp"
 
 namespace t800emu::kernels {
@@ -62,32 +64,6 @@ class Instance final : public program::ControllerInstance<F> {
   std::vector<Operation> ops_;
 };
 
-// The environment: the arm (RK4 over the period, torque held) and the desired trajectory; the
-// tracking error is read where the sample is taken.
-class ArmPlant final : public program::Plant {
- public:
-  ArmPlant(const RobotParameters& r) : plant_(r, Trajectory{}.at(0).q) {}
-  void sample(std::uint64_t, double t, std::span<double> v) override {
-    const auto want = trajectory_.at(t);
-    const auto q = plant_.q();
-    for (int j = 0; j < 2; ++j) worst_ = std::max(worst_, std::abs(q[j] - want.q[j]));
-    const double values[8] = {q[0], q[1], want.q[0], want.q[1], want.qd[0], want.qd[1], want.qdd[0], want.qdd[1]};
-    std::copy(values, values + 8, v.begin());
-  }
-  void apply(std::span<const double> tau, double dt) override { plant_.step({tau[0], tau[1]}, dt); }
-  void observe(program::ProgramRecord& record) const override {
-    auto& m = record.metric("worst_tracking_error_rad");
-    m.label = "tracking: worst |q - q_d|";
-    m.unit = "rad";
-    m.value = worst_;
-  }
-
- private:
-  RobotPlant plant_;
-  Trajectory trajectory_;
-  double worst_ = 0;
-};
-
 }  // namespace
 
 std::string Paper2Dof::doc() const {
@@ -109,6 +85,8 @@ std::vector<ParameterSpec> Paper2Dof::parameters() const {
     const double lo = std::string_view(f.name) == "g" ? -1e6 : 0.0;
     out.push_back(ParameterSpec::number(f.name, f.unit, lo, 1e6, fmt::format("{}", defaults.*f.field), f.doc));
   }
+  const auto plant = plant_parameters();
+  out.insert(out.end(), plant.begin(), plant.end());
   return out;
 }
 
@@ -183,7 +161,8 @@ std::unique_ptr<program::ControllerInstance<double>> Paper2Dof::create_real64(oc
 }
 
 std::unique_ptr<program::Plant> Paper2Dof::plant(const program::ParameterValues& v, double) const {
-  return std::make_unique<ArmPlant>(robot(v));
+  // The sine of docs/kernels.md ("The robot and the trajectory"), about (0.3, 0.6) rad.
+  return make_plant(paper_arm(robot(v)), SineDefaults{{0.3, 0.6}, {0.5, 0.4}, {0.5, 0.8}}, v);
 }
 
 }  // namespace t800emu::kernels

@@ -460,7 +460,7 @@ class FarmProgram final : public session::ProgramInstance {
       occam::Process& wp = cpu.create(workers[w]->process, priority_of(workers[w]->priority));
       cpu.start(wp, farm_worker<F>(wp, c, *to_worker, *from_worker));
     }
-    side_.start(ctx, shape_);
+    side_.start(ctx, shape_, priority_of(master->priority));
   }
 
  private:

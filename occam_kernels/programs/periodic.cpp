@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "emulator/program/precedence_graph.hpp"
+#include "emulator/occam/environment.hpp"
 #include "emulator/t800/cost_table.hpp"
 
 namespace t800emu::kernels {
@@ -87,22 +88,118 @@ void describe_record(const program::ControllerShape& shape, std::size_t levels, 
   for (std::size_t v : shape.outputs) record.output_names.push_back(shape.variables[v]);
 }
 
+namespace {
+
+const std::string kSamplingInstant = "the next sampling instant";
+
+// Waits until the emulated instant t (an environment process: it costs nothing).
+occam::Process::BlockAwaiter wait_until(occam::Process& p, sim::Time t) {
+  p.where().wake_at(t, p);
+  return p.block_until(occam::WaitState::Kind::timer, kSamplingInstant, 0);
+}
+
 template <class F>
-sim::Task plant_process(occam::Process& p, std::unique_ptr<program::Plant>* plant, std::size_t sample_values,
-                        std::size_t output_values, std::uint64_t periods, double period_s, ValueChannel<F>& sensors,
-                        ValueChannel<F>& actuators, program::ProgramRecord& record) {
-  std::vector<double> sample(sample_values), outputs(output_values);
+void to_message(const std::vector<double>& values, Values<F>& message) {
+  for (std::size_t i = 0; i < values.size(); ++i) message[i] = static_cast<F>(values[i]);
+}
+
+template <class F>
+void take_outputs(PlantSide<F>& side, const Values<F>& message, std::vector<double>& outputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) outputs[i] = static_cast<double>(message[i]);
+  side.plant->hold(outputs);
+}
+
+// The plant's metrics, and the environment's own: the sample-to-torque latency seen at the robot.
+template <class F>
+void finish(PlantSide<F>& side, program::ProgramRecord& record) {
+  side.plant->observe(record);
+  if (side.plant->ideal_timing()) return;
+  const auto put = [&](const std::string& key, const std::string& label, double value, const std::string& unit, int decimals) {
+    auto& m = record.metric(key);
+    m.label = label;
+    m.value = value;
+    m.unit = unit;
+    m.decimals = decimals;
+  };
+  const auto& d = side.sample_to_torque;
+  put("robot_latency_p50_us", "at the robot: sampling instant to torque, p50", d.percentile(50).as_us(), "us", 3);
+  put("robot_latency_p99_us", "at the robot: sampling instant to torque, p99", d.percentile(99).as_us(), "us", 3);
+  put("robot_latency_max_us", "at the robot: sampling instant to torque, max", d.max().as_us(), "us", 3);
+  put("samples_skipped", "samples replaced before the controller took them", static_cast<double>(side.skipped), "", 0);
+}
+
+// Ideal timing: sample k at plant time k T, its outputs held over the period.
+template <class F>
+sim::Task ideal_process(occam::Process& p, PlantSide<F>* side, program::ProgramRecord& record) {
+  std::vector<double> sample(side->sample_values), outputs(side->output_values);
   Values<F> message{};
-  for (std::uint64_t k = 0; k < periods; ++k) {
-    (*plant)->sample(k, static_cast<double>(k) * period_s, sample);
-    for (std::size_t i = 0; i < sample_values; ++i) message[i] = static_cast<F>(sample[i]);
-    co_await sensors.out(p, message);
-    co_await actuators.in(p, message);
-    for (std::size_t i = 0; i < output_values; ++i) outputs[i] = static_cast<double>(message[i]);
-    (*plant)->apply(outputs, period_s);
-    (*plant)->observe(record);
+  for (std::uint64_t k = 0; k < side->periods; ++k) {
+    side->plant->advance_to(sim::Time::at(side->period * static_cast<std::int64_t>(k)));
+    side->plant->sample(sample);
+    to_message(sample, message);
+    co_await side->sensors.out(p, message);
+    co_await side->actuators.in(p, message);
+    take_outputs(*side, message, outputs);
+  }
+  side->plant->advance_to(sim::Time::at(side->period * static_cast<std::int64_t>(side->periods)));
+  finish(*side, record);
+}
+
+// Emulated timing: the sensor register refreshed at every sampling instant k T.
+template <class F>
+sim::Task sampler_process(occam::Process& p, PlantSide<F>* side) {
+  std::vector<double> sample(side->sample_values);
+  for (std::uint64_t k = 0;; ++k) {
+    const sim::Time at = sim::Time::at(side->period * static_cast<std::int64_t>(k));
+    if (at > p.now()) co_await wait_until(p, at);
+    if (side->delivered >= side->periods) co_return;  // the controller has taken its last sample
+    side->plant->advance_to(at);
+    side->plant->sample(sample);
+    to_message(sample, side->reg.sample);
+    side->reg.index = k;
+    side->reg.at = at;
+    side->reg.fresh = true;
+    if (side->server_waiting) {
+      side->server_waiting = false;
+      co_await side->fresh_signal.out(p, 0);
+    }
   }
 }
+
+// Emulated timing: the register to the controller, whenever it holds a sample not yet taken.
+template <class F>
+sim::Task sensor_process(occam::Process& p, PlantSide<F>* side) {
+  std::int32_t signal = 0;
+  for (std::uint64_t n = 0; n < side->periods; ++n) {
+    if (!side->reg.fresh) {
+      side->server_waiting = true;
+      co_await side->fresh_signal.in(p, signal);
+    }
+    co_await side->sensors.out_from(p, side->reg.sample);  // the register as it is when read
+    side->reg.fresh = false;
+    if (n > 0) side->skipped += side->reg.index - side->last_index - 1;
+    side->last_index = side->reg.index;
+    side->in_flight.push_back(side->reg.at);
+    ++side->delivered;
+  }
+}
+
+// Emulated timing: each output message applied from the instant it arrives.
+template <class F>
+sim::Task actuator_process(occam::Process& p, PlantSide<F>* side, program::ProgramRecord& record) {
+  std::vector<double> outputs(side->output_values);
+  Values<F> message{};
+  for (std::uint64_t n = 0; n < side->periods; ++n) {
+    co_await side->actuators.in(p, message);
+    side->plant->advance_to(p.now());
+    take_outputs(*side, message, outputs);
+    side->sample_to_torque.add(p.now() - side->in_flight.front());
+    side->in_flight.pop_front();
+  }
+  finish(*side, record);
+}
+
+}  // namespace
 
 template <class F>
 PlantSide<F>::PlantSide(const session::ProgramContext& ctx, const program::ControllerShape& shape)
@@ -111,10 +208,26 @@ PlantSide<F>::PlantSide(const session::ProgramContext& ctx, const program::Contr
       actuators("actuators", message_bytes(shape.outputs.size(), sizeof(F), ctx.topology.program_where)) {}
 
 template <class F>
-void PlantSide<F>::start(const session::ProgramContext& ctx, const program::ControllerShape& shape) {
-  occam::Process& robot = ctx.network.environment().create("robot", occam::Priority::high);
-  ctx.network.environment().start(robot, plant_process<F>(robot, &plant, shape.sample.size(), shape.outputs.size(), ctx.periods,
-                                                          ctx.period_s, sensors, actuators, ctx.record));
+void PlantSide<F>::start(const session::ProgramContext& ctx, const program::ControllerShape& shape, occam::Priority reader) {
+  sample_values = shape.sample.size();
+  output_values = shape.outputs.size();
+  periods = ctx.periods;
+  // The period the reading process keeps: whole ticks of the timer its priority reads.
+  const std::int64_t tick_ns = reader == occam::Priority::high ? t800::facts::timer0_tick_ns : t800::facts::timer1_tick_ns;
+  const std::int64_t ticks = std::max<long long>(1, std::llround(ctx.period_s / (1e-9 * static_cast<double>(tick_ns))));
+  period = sim::Duration::ns(ticks * tick_ns);
+  occam::Environment& env = ctx.network.environment();
+  if (plant->ideal_timing()) {
+    occam::Process& robot = env.create("robot", occam::Priority::high);
+    env.start(robot, ideal_process<F>(robot, this, ctx.record));
+    return;
+  }
+  occam::Process& sampler = env.create("sampler", occam::Priority::high);
+  env.start(sampler, sampler_process<F>(sampler, this));
+  occam::Process& server = env.create("sensors", occam::Priority::high);
+  env.start(server, sensor_process<F>(server, this));
+  occam::Process& receiver = env.create("actuators", occam::Priority::high);
+  env.start(receiver, actuator_process<F>(receiver, this, ctx.record));
 }
 
 template struct PlantSide<float>;

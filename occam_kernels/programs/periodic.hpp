@@ -3,6 +3,8 @@
 // period kept in ticks of the timer a priority reads, the levels found by the precedence graph,
 // the environment process (the plant), and the topology's PLACE lines looked up by process.
 #include <array>
+#include <deque>
+#include <memory>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -86,12 +88,6 @@ class PeriodLoop {
   t800::Cond test();
 };
 
-// The environment: each period, the plant's sample out, the outputs in and applied.
-template <class F>
-sim::Task plant_process(occam::Process& p, std::unique_ptr<program::Plant>* plant, std::size_t sample_values,
-                        std::size_t output_values, std::uint64_t periods, double period_s, ValueChannel<F>& sensors,
-                        ValueChannel<F>& actuators, program::ProgramRecord& record);
-
 occam::Priority priority_of(net::Priority p);
 
 // The record's levels and outputs from the controller's shape, and its reference column if the
@@ -99,13 +95,41 @@ occam::Priority priority_of(net::Priority p);
 void describe_record(const program::ControllerShape& shape, std::size_t levels, program::ProgramRecord& record,
                      bool measured_as_reference);
 
-// The sensors and actuators of a controller mapping and the plant behind them, in the environment.
+// The sensors and actuators of a controller mapping and the plant behind them, in the
+// environment (docs/plant.md, "Timing"). With emulated timing three processes share the plant:
+//  - `sampler` integrates the robot to each sampling instant k T (T the period the reading
+//    process keeps, from time 0) and stores the sample in the sensor register;
+//  - `sensors` offers the register to the controller whenever it holds a sample the controller
+//    has not taken; the controller gets the latest one at the instant it reads (a sample that
+//    a newer one replaced before it was read is skipped and counted);
+//  - `actuators` takes each output message when it arrives, integrates the robot to that
+//    instant and holds the new torques from there.
+// With ideal timing one process alternates: sample k at plant time k T, the outputs in, held
+// over [k T, (k + 1) T] whatever the emulated time (the textbook simulation, and the lockstep
+// environment this project had before).
 template <class F>
 struct PlantSide {
   std::unique_ptr<program::Plant> plant;
   ValueChannel<F> sensors, actuators;
   PlantSide(const session::ProgramContext& ctx, const program::ControllerShape& shape);
-  void start(const session::ProgramContext& ctx, const program::ControllerShape& shape);
+  // reader: the priority of the process that reads the sensors (its timer keeps the period).
+  void start(const session::ProgramContext& ctx, const program::ControllerShape& shape, occam::Priority reader);
+
+  // The state the emulated-timing processes share.
+  struct Register {
+    Values<F> sample{};
+    std::uint64_t index = 0;  // of the sampling instant
+    sim::Time at;
+    bool fresh = false;       // not taken yet
+  } reg;
+  occam::Channel<std::int32_t> fresh_signal{"sample ready"};
+  bool server_waiting = false;
+  std::uint64_t delivered = 0, skipped = 0, last_index = 0;
+  std::deque<sim::Time> in_flight;  // sampling instants of the samples taken, in order
+  program::LatencyDistribution sample_to_torque;
+  std::size_t sample_values = 0, output_values = 0;
+  std::uint64_t periods = 0;
+  sim::Duration period;
 };
 
 }  // namespace t800emu::kernels

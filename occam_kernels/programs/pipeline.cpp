@@ -236,7 +236,7 @@ class PipelineProgram final : public session::ProgramInstance {
       cpu.start(proc, stage_process<F>(proc, s, k == 0 ? &side_.sensors : channels_[k - 1].get(),
                                        k + 1 == n ? &side_.actuators : channels_[k].get(), ctx.record, clock_));
     }
-    side_.start(ctx, shape_);
+    side_.start(ctx, shape_, priority_of(places[0]->priority));
   }
 
  private:

@@ -52,7 +52,7 @@ class SingleProgram final : public session::ProgramInstance {
     occam::Process& controller = cpu.create("controller", priority_of(place->priority));
     const Setup s{ctx.controller, &ctx.parameters, &shape_, &levels_, cpu.memory(), ctx.periods, ctx.period_s};
     cpu.start(controller, controller_process<F>(controller, s, side_.sensors, side_.actuators, ctx.record));
-    side_.start(ctx, shape_);
+    side_.start(ctx, shape_, priority_of(place->priority));
   }
 
  private:

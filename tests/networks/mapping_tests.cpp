@@ -1,7 +1,10 @@
 // Every mapping runs the same expressions in the same precision, so it must produce the single
 // CPU's torques bit for bit (issue 3). The torque hash is FNV-1a over every period's torque
 // bytes, so equal hashes over 200 closed-loop periods mean equal torques every period (the
-// robot's path depends on them, so one wrong bit would also change every later sample).
+// robot's path depends on them, so one wrong bit would also change every later sample). The
+// plant runs with ideal timing (each period's torques applied at its sample's instant): with
+// emulated timing the robot feels each mapping's own latency, so its path, and with it the
+// torques, rightly differ between mappings (tests/plant).
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -14,7 +17,8 @@ using namespace t800emu;
 namespace {
 report::RunSummary run(const std::string& file, const std::string& precision, const std::string& trig) {
   return test::run(net::load_topology(std::string(T800EMU_TOPOLOGY_DIR) + "/" + file),
-                   {test::setting("periods", "200"), test::setting("precision", precision), test::setting("trig", trig)});
+                   {test::setting("periods", "200"), test::setting("precision", precision), test::setting("trig", trig),
+                    test::setting("plant.timing", "ideal")});
 }
 }  // namespace
 
@@ -59,7 +63,7 @@ TEST_CASE("the PUMA 560's mappings compute the single CPU's torques, bit for bit
   const auto precision = GENERATE(as<std::string>{}, "REAL32", "REAL64");
   const auto puma = [&](const char* file) {
     return test::run(net::load_topology(std::string(T800EMU_TOPOLOGY_DIR) + "/" + file),
-                     {test::setting("periods", "40"), test::setting("precision", precision)});
+                     {test::setting("periods", "40"), test::setting("precision", precision), test::setting("plant.timing", "ideal")});
   };
   const report::RunSummary single = puma("puma560-single.top");
   REQUIRE(single.periods == 40);
@@ -80,7 +84,8 @@ TEST_CASE("controllers with a computed history: the farm and the pipeline agree 
   const auto topology = [](const char* file, const char* controller) {
     net::Topology t = net::load_topology(std::string(T800EMU_TOPOLOGY_DIR) + "/" + file);
     std::erase_if(t.params, [](const net::ParamSpec& p) { return p.name == "trig"; });  // the closed form's option
-    return std::pair{t, std::vector<program::ParameterSetting>{test::setting("periods", "60"), test::setting("controller", controller)}};
+    return std::pair{t, std::vector<program::ParameterSetting>{test::setting("periods", "60"), test::setting("controller", controller),
+                                                                 test::setting("plant.timing", "ideal")}};
   };
   for (const char* controller : {"pid", "adaptive"}) {
     CAPTURE(controller);

@@ -219,17 +219,19 @@ double metric(const report::RunSummary& r, const std::string& key) {
   return 0;
 }
 
-// The emulator against the reference: 1e-9 rad on the RMS and worst errors (both integrators
-// are RK4, the reference at a quarter of the step, so their difference is far below this; the
-// controllers compute in REAL64 in another order), 1e-6 N m on the last torques.
+// The emulator against the reference: 1e-12 rad on the RMS and worst errors, 1e-9 N m on the
+// last torques. Both integrators are RK4, the reference at a quarter of the step (their
+// difference, O(h^4) on this smooth loop, is below 1e-13 rad), and the controllers compute in
+// REAL64 in another order and with the INMOS DCOS/DSIN; measured differences are about 1e-14 rad
+// and 1e-11 N m after 2000-3000 closed-loop periods.
 void check_against(const report::RunSummary& r, const Outcome& ref) {
   for (int j = 0; j < 2; ++j) {
     const std::string i = std::to_string(j + 1);
     CAPTURE(j + 1, ref.rms[j], ref.max[j], ref.last_tau[j]);
-    CHECK(metric(r, "rms_error_" + i + "_rad") == Approx(ref.rms[j]).margin(1e-9));
-    CHECK(metric(r, "max_error_" + i + "_rad") == Approx(ref.max[j]).margin(1e-9));
+    CHECK(metric(r, "rms_error_" + i + "_rad") == Approx(ref.rms[j]).epsilon(0).margin(1e-12));
+    CHECK(metric(r, "max_error_" + i + "_rad") == Approx(ref.max[j]).epsilon(0).margin(1e-12));
     REQUIRE(r.last_outputs.size() == 2);
-    CHECK(r.last_outputs[static_cast<std::size_t>(j)] == Approx(ref.last_tau[j]).margin(1e-6));
+    CHECK(r.last_outputs[static_cast<std::size_t>(j)] == Approx(ref.last_tau[j]).epsilon(0).margin(1e-9));
   }
 }
 
@@ -310,8 +312,8 @@ TEST_CASE("the planar closed form is the general dynamics, with a payload and a 
         double fast[2];
         arm.acceleration(q, qd, tau, fast);
         const auto general = kernels::forward_dynamics(m, q, qd, tau);
-        CHECK(fast[0] == Approx(general[0]).margin(1e-9));
-        CHECK(fast[1] == Approx(general[1]).margin(1e-9));
+        CHECK(fast[0] == Approx(general[0]).epsilon(0).margin(1e-10));
+        CHECK(fast[1] == Approx(general[1]).epsilon(0).margin(1e-10));
       }
     }
   }
@@ -323,9 +325,9 @@ TEST_CASE("the planar closed form is the general dynamics, with a payload and a 
   double m[3];
   V2 bias;
   by_hand.terms({q[0], q[1]}, {0, 0}, m, bias);
-  CHECK(mass[0] == Approx(m[0]).margin(1e-12));
-  CHECK(mass[1] == Approx(m[1]).margin(1e-12));
-  CHECK(mass[3] == Approx(m[2]).margin(1e-12));
+  CHECK(mass[0] == Approx(m[0]).epsilon(0).margin(1e-12));
+  CHECK(mass[1] == Approx(m[1]).epsilon(0).margin(1e-12));
+  CHECK(mass[3] == Approx(m[2]).epsilon(0).margin(1e-12));
 }
 
 TEST_CASE("tracking error grows with the mapping's latency", "[plant][latency]") {
@@ -354,7 +356,7 @@ TEST_CASE("a torque acts from the instant it arrives, not from its sample's", "[
   const report::RunSummary ideal = emulate({test::setting("plant.timing", "ideal"), test::setting("periods", "500")});
   const report::RunSummary late = emulate({test::setting("periods", "500")});
   CHECK(ideal.output_hash != late.output_hash);
-  CHECK(metric(late, "robot_latency_max_us") == Approx(late.latency_worst_us + 1.0).margin(1e-6));  // the timer wakes 1 us after k T
+  CHECK(metric(late, "robot_latency_max_us") == Approx(late.latency_worst_us + 1.0).epsilon(0).margin(1e-6));  // the timer wakes 1 us after k T
   CHECK(metric(late, "samples_skipped") == 0);
   CHECK(metric(late, "rms_error_1_rad") == Approx(metric(ideal, "rms_error_1_rad")).epsilon(0.2));
 }
@@ -379,13 +381,13 @@ TEST_CASE("sensor noise and encoder counts are seeded and change the run", "[pla
 }
 
 TEST_CASE("a torque limit saturates and is counted", "[plant][saturation]") {
-  const report::RunSummary r = emulate({test::setting("periods", "300"), test::setting("plant.torque.limit", "60")});
-  CHECK(metric(r, "peak_torque_1_nm") == Approx(60));
+  const report::RunSummary r = emulate({test::setting("periods", "300"), test::setting("plant.torque.limit", "150")});
+  CHECK(metric(r, "peak_torque_1_nm") == Approx(150));
   CHECK(metric(r, "saturation_share") > 0);
   CHECK(metric(r, "saturation_share") < 1);
   const report::RunSummary free = emulate({test::setting("periods", "300")});
   CHECK(metric(free, "saturation_share") == 0);
-  CHECK(metric(free, "peak_torque_1_nm") > 60);
+  CHECK(metric(free, "peak_torque_1_nm") > 150);
 }
 
 TEST_CASE("a payload and a mass scale the controller does not know worsen the tracking", "[plant][mismatch]") {
@@ -408,8 +410,8 @@ TEST_CASE("the trajectories' derivatives are their derivatives", "[plant][trajec
       t.at(x + h, qp, qdp, qddp);
       t.at(x - h, qm, qdm, qddm);
       for (int j = 0; j < 2; ++j) {
-        CHECK(qd[j] == Approx((qp[j] - qm[j]) / (2 * h)).margin(1e-6));
-        CHECK(qdd[j] == Approx((qdp[j] - qdm[j]) / (2 * h)).margin(1e-5));
+        CHECK(qd[j] == Approx((qp[j] - qm[j]) / (2 * h)).epsilon(0).margin(1e-6));
+        CHECK(qdd[j] == Approx((qdp[j] - qdm[j]) / (2 * h)).epsilon(0).margin(1e-5));
       }
     }
   };
@@ -451,10 +453,10 @@ TEST_CASE("a CSV trajectory interpolates its knots, deriving what it lacks", "[p
     for (double t = 0.5; t < 2.5; t += 0.0173) {
       double q[2], qd[2], qdd[2];
       traj->at(t, q, qd, qdd);
-      CHECK(q[0] == Approx(std::sin(t)).margin(columns == 3 ? 1e-9 : 2e-6));
-      CHECK(q[1] == Approx(2 * std::cos(t)).margin(columns == 3 ? 2e-9 : 4e-6));
-      CHECK(qd[0] == Approx(std::cos(t)).margin(columns == 3 ? 1e-7 : 1e-4));
-      CHECK(qdd[0] == Approx(-std::sin(t)).margin(columns == 3 ? 1e-5 : 1e-2));
+      CHECK(q[0] == Approx(std::sin(t)).epsilon(0).margin(columns == 3 ? 1e-9 : 2e-6));
+      CHECK(q[1] == Approx(2 * std::cos(t)).epsilon(0).margin(columns == 3 ? 2e-9 : 4e-6));
+      CHECK(qd[0] == Approx(std::cos(t)).epsilon(0).margin(columns == 3 ? 1e-7 : 1e-4));
+      CHECK(qdd[0] == Approx(-std::sin(t)).epsilon(0).margin(columns == 3 ? 1e-5 : 1e-2));
     }
     double q[2], qd[2], qdd[2];
     traj->at(10, q, qd, qdd);  // after the last knot: held, at rest

@@ -32,9 +32,9 @@ plant_cli_test(step_zero 2 -e "--param plant.step.us=0 is out of range" -n -- ${
 plant_cli_test(noise_negative 2 -e "--param sensor.noise.rad=-1 is out of range" -n -- ${BIN} run ${SINGLE} --param sensor.noise.rad=-1)
 plant_cli_test(encoder_fraction 2 -e "sensor.encoder.counts: '10.5' is not a whole number" -n -- ${BIN} run ${SINGLE} --param sensor.encoder.counts=10.5)
 plant_cli_test(mass_scale_zero 2 -e "--param plant.mass.scale=0 is out of range" -n -- ${BIN} run ${SINGLE} --param plant.mass.scale=0)
-plant_cli_test(quintic_wrong_length 2 -e "PARAM trajectory.to has 3 values; the robot has 2 joints" -n --
+plant_cli_test(quintic_wrong_length 2 -e "PARAM trajectory.to has 3 values. the robot has 2 joints" -n --
                ${BIN} run ${SINGLE} --param trajectory=quintic --param trajectory.to=1,2,3)
 plant_cli_test(quintic_not_angle 2 -e "PARAM trajectory.from: 'a' is not an angle" -n --
                ${BIN} run ${SINGLE} --param trajectory=quintic --param trajectory.from=0.1,a)
-plant_cli_test(kelly_on_puma 2 -e "PARAM trajectory = kelly is for a 2-joint arm; robot puma560 has 6 joints" -n --
+plant_cli_test(kelly_on_puma 2 -e "PARAM trajectory = kelly is for a 2-joint arm. robot puma560 has 6 joints" -n --
                ${BIN} run ${PROJECT_SOURCE_DIR}/topologies/puma560-single.top --param trajectory=kelly)

@@ -23,18 +23,27 @@ struct Rotation {
   }
 };
 
-}  // namespace
+// The joint rotations of a configuration, computed once for every pass of the recursion at it
+// (forward dynamics makes n + 1 passes at one q).
+void rotations(const RobotModel& robot, std::span<const double> q, std::vector<Rotation>& rot) {
+  rot.resize(robot.joints());
+  for (std::size_t i = 0; i < rot.size(); ++i) {
+    const double alpha = robot.links[i].alpha;
+    rot[i] = {std::cos(q[i]), std::sin(q[i]), std::cos(alpha), std::sin(alpha)};
+  }
+}
 
-std::vector<double> inverse_dynamics(const RobotModel& robot, std::span<const double> q, std::span<const double> qd,
-                                     std::span<const double> qdd, bool with_gravity) {
+// One pass of the recursion at the rotations `rot`, into `tau`.
+void newton_euler(const RobotModel& robot, const std::vector<Rotation>& rot, std::span<const double> qd, std::span<const double> qdd,
+                  bool with_gravity, std::span<double> tau, std::vector<Vec3>& scratch) {
   const std::size_t n = robot.joints();
-  if (q.size() != n || qd.size() != n || qdd.size() != n) throw std::invalid_argument("inverse_dynamics: vector length is not the joint count");
-  std::vector<Rotation> rot(n);
-  std::vector<Vec3> p(n), force(n), moment(n);
+  scratch.resize(3 * n);
+  Vec3* p = scratch.data();
+  Vec3* force = p + n;
+  Vec3* moment = force + n;
   Vec3 w{}, wd{}, vd = with_gravity ? scaled(-1, robot.gravity) : Vec3{};  // the base accelerates against gravity
   for (std::size_t i = 0; i < n; ++i) {
     const LinkModel& l = robot.links[i];
-    rot[i] = {std::cos(q[i]), std::sin(q[i]), std::cos(l.alpha), std::sin(l.alpha)};
     p[i] = {l.a, l.d * rot[i].sa, l.d * rot[i].ca};  // frame i-1's origin to frame i's, in frame i
     const Vec3 z{0, 0, 1};
     const Vec3 w_new = rot[i].inverse(plus(w, scaled(qd[i], z)));
@@ -47,7 +56,6 @@ std::vector<double> inverse_dynamics(const RobotModel& robot, std::span<const do
     const Vec3 iwd{l.inertia[0] * wd[0], l.inertia[1] * wd[1], l.inertia[2] * wd[2]};
     moment[i] = plus(iwd, cross(w, iw));
   }
-  std::vector<double> tau(n);
   Vec3 f{}, m{};  // exerted on link i+1 by link i, in frame i+1 (none beyond the tip)
   for (std::size_t k = n; k-- > 0;) {
     const LinkModel& l = robot.links[k];
@@ -60,27 +68,53 @@ std::vector<double> inverse_dynamics(const RobotModel& robot, std::span<const do
     f = f_new;
     tau[k] = m[1] * rot[k].sa + m[2] * rot[k].ca;  // about z_{k-1}, expressed in frame k
   }
+}
+
+// M(q) column by column: the recursion with qdot = 0, qddot = e_j and no gravity.
+void mass_matrix_at(const RobotModel& robot, const std::vector<Rotation>& rot, std::vector<double>& m, std::vector<Vec3>& scratch) {
+  const std::size_t n = robot.joints();
+  m.assign(n * n, 0.0);
+  std::vector<double> zero(n, 0.0), unit(n, 0.0), column(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    unit.assign(n, 0.0);
+    unit[j] = 1;
+    newton_euler(robot, rot, zero, unit, false, column, scratch);
+    for (std::size_t i = 0; i < n; ++i) m[i * n + j] = column[i];
+  }
+}
+
+}  // namespace
+
+std::vector<double> inverse_dynamics(const RobotModel& robot, std::span<const double> q, std::span<const double> qd,
+                                     std::span<const double> qdd, bool with_gravity) {
+  const std::size_t n = robot.joints();
+  if (q.size() != n || qd.size() != n || qdd.size() != n) throw std::invalid_argument("inverse_dynamics: vector length is not the joint count");
+  std::vector<Rotation> rot;
+  std::vector<Vec3> scratch;
+  rotations(robot, q, rot);
+  std::vector<double> tau(n);
+  newton_euler(robot, rot, qd, qdd, with_gravity, tau, scratch);
   return tau;
 }
 
 std::vector<double> mass_matrix(const RobotModel& robot, std::span<const double> q) {
-  const std::size_t n = robot.joints();
-  std::vector<double> m(n * n), zero(n, 0.0), unit(n, 0.0);
-  for (std::size_t j = 0; j < n; ++j) {
-    unit.assign(n, 0.0);
-    unit[j] = 1;
-    const auto column = inverse_dynamics(robot, q, zero, unit, false);
-    for (std::size_t i = 0; i < n; ++i) m[i * n + j] = column[i];
-  }
+  std::vector<Rotation> rot;
+  std::vector<Vec3> scratch;
+  std::vector<double> m;
+  rotations(robot, q, rot);
+  mass_matrix_at(robot, rot, m, scratch);
   return m;
 }
 
 std::vector<double> forward_dynamics(const RobotModel& robot, std::span<const double> q, std::span<const double> qd,
                                      std::span<const double> tau) {
   const std::size_t n = robot.joints();
-  std::vector<double> zero(n, 0.0);
-  const auto bias = inverse_dynamics(robot, q, qd, zero, true);
-  std::vector<double> m = mass_matrix(robot, q), rhs(n);
+  std::vector<double> zero(n, 0.0), bias(n), m, rhs(n);
+  std::vector<Rotation> rot;
+  std::vector<Vec3> scratch;
+  rotations(robot, q, rot);
+  newton_euler(robot, rot, qd, zero, true, bias, scratch);
+  mass_matrix_at(robot, rot, m, scratch);
   for (std::size_t i = 0; i < n; ++i) rhs[i] = tau[i] - bias[i];
   // Cholesky, M = L L^T (M is symmetric positive definite for a real arm), in place.
   for (std::size_t j = 0; j < n; ++j) {

@@ -121,6 +121,13 @@ void RobotSimulator::derivative(const State& q, const State& qd, State& qdd) con
     planar_->acceleration(q.data(), qd.data(), tau.data(), qdd.data());
     return;
   }
+  for (std::size_t j = 0; j < n_; ++j) {
+    // The general path factors M(q): a state gone to infinity fails there, before the step's check.
+    if (!std::isfinite(q[j]) || !std::isfinite(qd[j])) {
+      throw std::runtime_error(fmt::format("the robot diverged: joint {} is no longer finite at t = {:.6f} s (gains too high for the period, "
+                                           "or torques not finite)", j + 1, time_s()));
+    }
+  }
   const auto a = forward_dynamics(model_, std::span<const double>(q.data(), n_), std::span<const double>(qd.data(), n_),
                                   std::span<const double>(tau.data(), n_));
   std::copy(a.begin(), a.end(), qdd.begin());

@@ -39,6 +39,7 @@
 #include "tools/app/default_topology.hpp"
 #include "tools/app/eval_command.hpp"
 #include "tools/app/period_csv.hpp"
+#include "tools/app/plan_command.hpp"
 #include "tools/app/pictures.hpp"
 #include "tools/app/progress.hpp"
 
@@ -65,6 +66,7 @@ const char* kUsage = R"(usage: t800emu [run] [TOPOLOGY] [options]
        t800emu costs [--format text|json]
        t800emu eval --robot R [--kernel K] --q Q1,Q2,.. --qd .. --qdd .. [--precision P] [--format text|json]
        t800emu costs --call NAME --arg X [--format text|json]
+       t800emu plan SWEEP [--jobs N] [--csv FILE] [--json FILE] [--top K]
        t800emu --help | --version
 
 With no topology, runs the embedded default: the paper's case study (topologies/single.top),
@@ -76,6 +78,9 @@ the 2-DOF inverse-dynamics controller on one T800-20 with on-chip RAM, 1 ms peri
   graph          the precedence graph of the topology's controller (the paper's section 4.2):
                  levels as soon as possible, cycles per operation, critical path, parallelism
   kernels        the registered programs and controllers with their parameters
+  plan SWEEP     run every case of a sweep file (docs/planning.md) on all cores (and across
+                 mpirun's ranks), rank them by the sweep's cost, print the best; exit 130 if
+                 interrupted (the CSV keeps the whole rows of the cases done)
   costs          print the T800 cost table (every cycle count and its source)
   eval           one inverse-dynamics kernel at one state: the torques and the cycles it costs
                  (robots: paper, twolink, cicese, slotine-li, puma560; kernels: newton-euler,
@@ -331,7 +336,10 @@ int main(int argc, char** argv) {
       ("format", po::value<std::string>()->default_value("text"), "text or json (graph: also dot)")
       ("output,o", po::value<std::string>(), "write the report to this file (whole or not at all)")
       ("max-time", po::value<std::string>(), "stop the emulation at this many emulated seconds")
-      ("csv", po::value<std::string>(), "run: write one row a period to this CSV file (whole or not at all)")
+      ("csv", po::value<std::string>(), "run: write one row a period to this CSV file (whole or not at all); plan: one row a case")
+      ("json", po::value<std::string>(), "plan: write every case, ranked, to this JSON file (whole or not at all)")
+      ("jobs,j", po::value<std::string>(), "plan: cases run at once (default: every core)")
+      ("top", po::value<std::string>(), "plan: the best cases the table shows (default 10)")
       ("brief", "run: the summary without a line per processor and per link (for large networks)")
       ("trace", po::value<std::string>(), "write a Chrome trace-event JSON timeline (Perfetto, chrome://tracing) to this file; compare: one per topology, FILE-TOPOLOGY.json")
       ("vcd", po::value<std::string>(), "write a Value Change Dump (GTKWave) of every link wire at bit level and each processor's process to this file")
@@ -374,12 +382,54 @@ int main(int argc, char** argv) {
   if (vm.count("words")) words = vm["words"].as<std::vector<std::string>>();
   std::string command = "run";
   if (!words.empty() && (words[0] == "run" || words[0] == "costs" || words[0] == "compare" || words[0] == "graph" ||
-                         words[0] == "kernels" || words[0] == "eval")) {
+                         words[0] == "kernels" || words[0] == "eval" || words[0] == "plan")) {
     command = words[0];
     words.erase(words.begin());
   } else if (words.size() > 1) {  // "t800emu FILE" runs FILE; two words start with a command
-    print_error(fmt::format("unknown command '{}' (expected run, compare, graph, kernels, costs or eval)", words[0]));
+    print_error(fmt::format("unknown command '{}' (expected run, compare, graph, kernels, costs, eval or plan)", words[0]));
     return kUsageError;
+  }
+  if (command == "plan") {
+    for (const auto& [option, value] : vm) {
+      if (option != "words" && option != "jobs" && option != "csv" && option != "json" && option != "top" &&
+          !(option == "format" && value.defaulted())) {
+        print_error(fmt::format("--{} is not an option of plan (it takes --jobs, --csv, --json and --top)", option));
+        return kUsageError;
+      }
+    }
+    if (words.size() != 1) {
+      print_error(fmt::format("plan takes one sweep file, got {}", words.size()));
+      return kUsageError;
+    }
+    app::PlanRequest request{words[0], std::nullopt, vm.count("csv") ? vm["csv"].as<std::string>() : "",
+                             vm.count("json") ? vm["json"].as<std::string>() : "", 10};
+    const auto whole = [](const std::string& text, std::uint64_t lo, std::uint64_t hi, std::uint64_t& v) {
+      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return false;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+      return ec == std::errc{} && end == text.data() + text.size() && v >= lo && v <= hi;
+    };
+    std::uint64_t n = 0;
+    if (vm.count("jobs")) {
+      if (!whole(vm["jobs"].as<std::string>(), 1, 1024, n)) {
+        print_error(fmt::format("--jobs '{}' is not a number of threads (expected 1 .. 1024)", vm["jobs"].as<std::string>()));
+        return kUsageError;
+      }
+      request.jobs = static_cast<unsigned>(n);
+    }
+    if (vm.count("top")) {
+      if (!whole(vm["top"].as<std::string>(), 1, 1'000'000, n)) {
+        print_error(fmt::format("--top '{}' is not a number of cases (expected 1 .. 1000000)", vm["top"].as<std::string>()));
+        return kUsageError;
+      }
+      request.top = n;
+    }
+    return app::plan_command(request);
+  }
+  for (const char* option : {"jobs", "json", "top"}) {
+    if (vm.count(option)) {
+      print_error(fmt::format("--{} is an option of plan, not of {}", option, command));
+      return kUsageError;
+    }
   }
   const std::string format = vm["format"].as<std::string>();
   if (format != "text" && format != "json" && !(command == "graph" && format == "dot")) {

@@ -15,7 +15,7 @@ void ProgressLine::update(std::uint64_t done) {
   const std::uint64_t left = total_ > done ? total_ - done : 0;
   std::string eta = rate > 0 ? fmt::format("{:.0f} s left", static_cast<double>(left) / rate) : "time left unknown";
   const unsigned percent = total_ > 0 ? static_cast<unsigned>(100 * done / total_) : 0;
-  std::string text = fmt::format("t800emu: {}/{} periods ({}%), {:.0f} periods/s, {}", done, total_, percent, rate, eta);
+  std::string text = fmt::format("t800emu: {}/{} {} ({}%), {:.0f} {}/s, {}", done, total_, unit_, percent, rate, unit_, eta);
   const std::size_t width = text.size();
   if (text.size() < shown_) text.append(shown_ - text.size(), ' ');  // cover a longer previous line
   fmt::print(out_, "\r{}", text);

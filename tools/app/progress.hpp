@@ -6,13 +6,17 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <string>
+#include <utility>
 
 namespace t800emu::app {
 
 class ProgressLine {
  public:
   using Clock = std::chrono::steady_clock;
-  ProgressLine(std::FILE* out, std::uint64_t total_periods) : out_(out), total_(total_periods), started_(Clock::now()) {}
+  // `unit` names what is counted: "periods" for a run, "cases" for a sweep.
+  ProgressLine(std::FILE* out, std::uint64_t total, std::string unit = "periods")
+      : out_(out), total_(total), unit_(std::move(unit)), started_(Clock::now()) {}
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
   ~ProgressLine() { clear(); }
@@ -25,6 +29,7 @@ class ProgressLine {
  private:
   std::FILE* out_;
   std::uint64_t total_;
+  std::string unit_;
   Clock::time_point started_, last_{};
   std::size_t shown_ = 0;  // characters on the line now
 };

@@ -2,6 +2,8 @@
 
 #include <exception>
 
+#include <fmt/format.h>
+
 namespace t800emu::plan {
 
 session::Scenario scenario_of(const std::vector<net::Topology>& topologies, const Case& c) {
@@ -51,7 +53,7 @@ std::vector<net::Topology> load_topologies(const Sweep& sweep) {
       out.push_back(net::load_topology(t.file));
     } catch (const net::TopologyError& e) {
       if (e.where().line != 0) throw;  // an error inside the topology: its own line and column
-      throw net::TopologyError(t.where, e.message());  // cannot be read: said at the sweep's entry
+      throw net::TopologyError(t.where, fmt::format("topology {}: {}", t.file, e.message()));  // cannot be read: said at the sweep's entry
     }
   }
   return out;

@@ -81,9 +81,13 @@ std::vector<Case> expand(const Sweep& sweep) {
               std::size_t next_list = 0;
               for (std::size_t a = 0; a < f.axes.size(); ++a) {
                 const Axis& axis = f.axes[a];
-                const std::string value =
-                    axis.random() ? number_text(draw(axis, sweep.seed, k.index, a)) : axis.values[at[next_list++]];
-                k.settings.push_back({axis.name, value, axis.where, axis.name_where});
+                if (axis.random()) {
+                  k.settings.push_back({axis.name, number_text(draw(axis, sweep.seed, k.index, a)), axis.where, axis.name_where});
+                  continue;
+                }
+                const std::size_t v = at[next_list++];
+                k.settings.push_back({axis.name, axis.values[v], v < axis.value_where.size() ? axis.value_where[v] : axis.where,
+                                      axis.name_where});
               }
               out.push_back(std::move(k));
             }

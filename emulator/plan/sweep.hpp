@@ -20,6 +20,7 @@ struct Axis {
   std::vector<std::string> values;  // list (a grid is expanded into one): as a PARAM line writes them
   double low = 0, high = 0;         // uniform, log_uniform: drawn per case
   net::SourceLocation name_where, where;
+  std::vector<net::SourceLocation> value_where;  // each list value's, when written one by one
   bool random() const { return kind != Kind::list; }
 };
 

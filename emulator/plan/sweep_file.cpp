@@ -112,7 +112,10 @@ class Reader {
     a.where = at(n.source());
     const std::string what = fmt::format("the value of '{}'", name);
     if (n.is_array()) {
-      for (const auto& e : array(n, what)) a.values.push_back(value_text(e, fmt::format("each value of '{}'", name)));
+      for (const auto& e : array(n, what)) {
+        a.values.push_back(value_text(e, fmt::format("each value of '{}'", name)));
+        a.value_where.push_back(at(e.source()));
+      }
       return a;
     }
     if (!n.is_table()) {
@@ -264,7 +267,8 @@ Sweep parse_sweep(std::string_view text, const std::string& file, const std::str
     const bool random = std::any_of(f.axes.begin(), f.axes.end(), [](const Axis& a) { return a.random(); });
     if (samples_node != nullptr && !random) r.fail(samples_node->source(), "samples given, but no value is random (uniform or log_uniform)");
     if (random && own_samples == 0 && samples == 0) {
-      r.fail(where, "a random value (uniform or log_uniform) needs samples: how many draws");
+      const auto first = std::find_if(f.axes.begin(), f.axes.end(), [](const Axis& a) { return a.random(); });
+      throw net::TopologyError(first->where, fmt::format("'{}' is random: the family needs samples (how many draws)", first->name));
     }
     f.samples = random ? (own_samples != 0 ? own_samples : samples) : 1;
     s.families.push_back(std::move(f));

@@ -39,6 +39,7 @@ extern "C" void on_stop_signal(int) { g_stop.store(true); }
 // The periods of the run that learns which metrics a family's program records (the CSV's
 // columns must be known before the first row).
 constexpr const char* kProbePeriods = "2";
+constexpr std::size_t kProbeTries = 16;
 
 // Results between ranks: JSON with each double as its 64 bits, so that NaN and infinities cross
 // unchanged and every value is exact.
@@ -72,21 +73,27 @@ void decode(const std::string& text, std::vector<std::optional<plan::CaseResult>
   }
 }
 
-// What each family's program records, learnt from a short run of its first case.
+// What each family's program records, learnt from a short run of its first case (or of the next
+// ones, up to kProbeTries, while they fail).
 std::vector<std::string> metric_keys(const session::Registry& registry, const plan::Sweep& sweep,
                                      const std::vector<net::Topology>& topologies, const std::vector<plan::Case>& cases,
                                      bool& learnt) {
   std::vector<std::string> keys;
   learnt = false;
-  std::size_t family = SIZE_MAX;
+  std::size_t family = SIZE_MAX, tries = 0;
+  bool found = false;
   for (const auto& c : cases) {
-    if (c.family == family) continue;
-    family = c.family;
+    if (c.family != family) {
+      family = c.family;
+      tries = 0;
+      found = false;
+    }
+    if (found || tries++ >= kProbeTries) continue;
     plan::Case probe = c;
     probe.settings.push_back({"periods", kProbePeriods, {sweep.file}, {sweep.file}});
     const auto r = plan::run_case(registry, topologies, probe);
     if (!r || !r->ok) continue;
-    learnt = true;
+    found = learnt = true;
     const auto& fixed = plan::latency_figure_keys();
     for (const auto& f : r->figures) {
       if (std::find(fixed.begin(), fixed.end(), f.key) == fixed.end() && std::find(keys.begin(), keys.end(), f.key) == keys.end()) {

@@ -197,7 +197,7 @@ int run_plan(const PlanRequest& request, const MpiWorld* world) {
   sigaction(SIGTERM, &action, &old_term);
 
   std::unique_ptr<ProgressLine> progress;
-  if (lead && isatty(STDERR_FILENO) == 1) progress = std::make_unique<ProgressLine>(stderr, mine.size(), "cases");
+  if (world == nullptr && isatty(STDERR_FILENO) == 1) progress = std::make_unique<ProgressLine>(stderr, mine.size(), "cases");
   CasePool pool;
   pool.run = [&](const session::Registry& r, std::uint64_t i) { return plan::run_case(r, topologies, cases[i], &g_stop); };
   if (world == nullptr) {

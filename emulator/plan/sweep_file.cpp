@@ -300,6 +300,8 @@ Sweep parse_sweep(std::string_view text, const std::string& file, const std::str
 }
 
 Sweep load_sweep(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw net::TopologyError({path, 0, 0}, "cannot open the sweep file: it is a folder");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw net::TopologyError({path, 0, 0}, "cannot open the sweep file");
   std::string text;

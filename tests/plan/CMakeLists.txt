@@ -62,3 +62,4 @@ bad_sweep(boolean_value "3:6: error: the value of 'kp' is a string or a number, 
 bad_sweep(family_unknown_key "4:1: error: unknown key 'controllers' in ..family.. \\(expected name, samples, param\\)")
 bad_sweep(param_twice "4:8: error: PARAM 'period\\.us' is given twice")
 bad_sweep(grid_too_large "3:35: error: the grid of 'kp' has more than 100000 values")
+add_test(NAME plan.sweep_is_a_folder COMMAND ${EXPECT_EXIT} 2 -e "plan: error: cannot open the sweep file: it is a folder$" -- ${BIN} plan ${HERE})

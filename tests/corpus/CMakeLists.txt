@@ -148,7 +148,7 @@ corpus_cli(max_time_1e999 2 "^t800emu: error: --max-time 1e999 is out of range $
 corpus_cli(max_time_word 2 "^t800emu: error: --max-time 'soon' is not a number of seconds$" --max-time soon)
 corpus_cli(unknown_option 2 "^t800emu: error: unrecognised option '--frobnicate'$" --frobnicate)
 corpus_cli(format_xml 2 "^t800emu: error: --format 'xml' is not known \\(expected text or json\\)$" --format xml)
-corpus_cli(unknown_command 2 "^t800emu: error: unknown command 'frobnicate' \\(expected run, compare, graph, kernels, costs or eval\\)$"
+corpus_cli(unknown_command 2 "^t800emu: error: unknown command 'frobnicate' \\(expected run, compare, graph, kernels, costs, eval or plan\\)$"
            frobnicate ${CORPUS_DIR}/empty.top)
 # and an emulation error (exit 1) writes no report either
 corpus_cli(time_bound_writes_nothing 1 "^t800emu: stopped at the time bound of 0\\.000500 s emulated" --max-time 0.0005)

@@ -36,8 +36,14 @@ if(MPIRUN AND MPI_CXX_FOUND)
   add_test(NAME plan.mpirun_2_ranks_same_bytes_as_serial
            COMMAND sh ${HERE}/same_output.sh -- ${BIN} plan ${HERE}/small.toml --jobs 1 --
                    ${MPIRUN} -n 2 --oversubscribe ${BIN} plan ${HERE}/small.toml --jobs 1)
-  set_tests_properties(plan.mpirun_2_ranks_same_bytes_as_serial PROPERTIES
-                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  set(MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  # OpenMPI's plugins, unloaded at MPI_Finalize, leave allocations LeakSanitizer reports (no frame
+  # of ours in any of them): leak checking is off for this test only; ASan's other checks stay,
+  # and the same code's leaks are checked by the serial runs.
+  if(T800EMU_SANITIZE)
+    list(APPEND MPI_TEST_ENV "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  set_tests_properties(plan.mpirun_2_ranks_same_bytes_as_serial PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}")
 endif()
 
 # Bad sweep files: the message, exactly, at its file, line and column.

@@ -69,3 +69,14 @@ bad_sweep(family_unknown_key "4:1: error: unknown key 'controllers' in ..family.
 bad_sweep(param_twice "4:8: error: PARAM 'period\\.us' is given twice")
 bad_sweep(grid_too_large "3:35: error: the grid of 'kp' has more than 100000 values")
 add_test(NAME plan.sweep_is_a_folder COMMAND ${EXPECT_EXIT} 2 -e "plan: error: cannot open the sweep file: it is a folder$" -- ${BIN} plan ${HERE})
+
+# The progress line, on a terminal only (`script` gives the sweep one, util-linux); with standard
+# error a file, nothing.
+find_program(SCRIPT_COMMAND script)
+if(SCRIPT_COMMAND)
+  add_test(NAME plan.progress_on_a_terminal
+           COMMAND ${EXPECT_EXIT} 0 -o "t800emu: [0-9]+/40 cases \\([0-9]+%\\), [0-9]+ cases/s, [0-9]+ s left"
+                   -- ${SCRIPT_COMMAND} -qec "${BIN} plan ${HERE}/progress.toml --jobs 1 --top 1" /dev/null)
+endif()
+add_test(NAME plan.no_progress_off_a_terminal COMMAND sh -c "\"$0\" plan \"$1\" --jobs 1 --top 1 2>&1 >/dev/null | wc -c | grep -qx 0"
+                                                        ${BIN} ${HERE}/progress.toml)

@@ -8,7 +8,8 @@ Network::Network(const Topology& topology) : environment_(kernel_) {
   for (const auto& node : topology.nodes) {
     auto clock = t800::Clock::from_speed_grade(node.speed_mhz);
     if (!clock) throw TopologyError(node.where, "unknown speed grade " + node.speed_mhz);
-    t800::MemoryConfig memory{node.memory == MemoryKind::external, node.wait_states};
+    const auto place = [](MemoryKind k) { return k == MemoryKind::external ? t800::MemoryPlace::external : t800::MemoryPlace::onchip; };
+    const t800::MemoryConfig memory{place(node.memory), place(node.code), node.wait_states, nullptr};
     processors_.push_back(std::make_unique<t800::Processor>(kernel_, node.name, *clock, memory));
   }
   for (const auto& c : topology.connects) {

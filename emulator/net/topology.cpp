@@ -63,8 +63,8 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_hex_digit(char c) { return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
 bool is_name_char(char c) { return is_letter(c) || is_digit(c) || c == '.' || c == '_'; }
 
-constexpr std::array<std::string_view, 15> keywords = {
-    "VAL", "IS", "NODE", "CONNECT", "TO", "SPEED", "MEMORY", "WAIT",
+constexpr std::array<std::string_view, 16> keywords = {
+    "VAL", "IS", "NODE", "CONNECT", "TO", "SPEED", "MEMORY", "CODE", "WAIT",
     "PAR", "FOR", "PROGRAM", "PLACE", "ON", "PRIORITY", "PARAM"};
 constexpr std::array<std::string_view, 7> statement_keywords = {
     "VAL", "NODE", "CONNECT", "PAR", "PROGRAM", "PLACE", "PARAM"};
@@ -301,6 +301,7 @@ struct NodeStmt {
   std::string_view type = "T800";
   std::string_view speed = "20";
   MemoryKind memory = MemoryKind::onchip;
+  std::optional<MemoryKind> code;  // CODE, when given
   std::optional<Expr> wait;
 };
 
@@ -511,7 +512,7 @@ class StatementParser {
     node.name = name.text;
     node.column = name.column;
     expect_symbol(':', "after the processor name");
-    bool have_type = false, have_speed = false, have_memory = false;
+    bool have_type = false, have_speed = false, have_memory = false, have_code = false;
     int wait_column = 0;
     while (peek().kind != TokenKind::end) {
       const Token& attribute = next();
@@ -534,14 +535,11 @@ class StatementParser {
       } else if (word && attribute.text == "MEMORY") {
         once(have_memory);
         have_memory = true;
-        const Token& kind = next();
-        if (kind.kind == TokenKind::word && kind.text == "onchip") {
-          node.memory = MemoryKind::onchip;
-        } else if (kind.kind == TokenKind::word && kind.text == "external") {
-          node.memory = MemoryKind::external;
-        } else {
-          fail(kind, fmt::format("expected onchip or external after MEMORY, found {}", describe(kind)));
-        }
+        node.memory = parse_memory_kind("MEMORY");
+      } else if (word && attribute.text == "CODE") {
+        once(have_code);
+        have_code = true;
+        node.code = parse_memory_kind("CODE");
       } else if (word && attribute.text == "WAIT") {
         once(wait_column != 0);
         wait_column = attribute.column;
@@ -554,14 +552,22 @@ class StatementParser {
         fail(attribute, fmt::format("unknown processor type '{}' (expected T800 or T805)", attribute.text));
       } else {
         fail(attribute, fmt::format("unexpected {} in the processor attributes "
-                                    "(expected T800, T805, SPEED, MEMORY or WAIT)",
+                                    "(expected T800, T805, SPEED, MEMORY, CODE or WAIT)",
                                     describe(attribute)));
       }
     }
-    if (node.wait && node.memory != MemoryKind::external) {
-      throw_error(file_, line_.number, wait_column, "WAIT needs MEMORY external (on-chip memory has no wait states)");
+    if (node.wait && node.memory != MemoryKind::external && node.code.value_or(node.memory) != MemoryKind::external) {
+      throw_error(file_, line_.number, wait_column,
+                  "WAIT needs MEMORY external or CODE external (on-chip memory has no wait states)");
     }
     return node;
+  }
+
+  MemoryKind parse_memory_kind(std::string_view attribute) {
+    const Token& kind = next();
+    if (kind.kind == TokenKind::word && kind.text == "onchip") return MemoryKind::onchip;
+    if (kind.kind == TokenKind::word && kind.text == "external") return MemoryKind::external;
+    fail(kind, fmt::format("expected onchip or external after {}, found {}", attribute, describe(kind)));
   }
 
   NodeRef parse_node_ref() {
@@ -935,6 +941,7 @@ class Expander {
       spec.type = node.type;
       spec.speed_mhz = node.speed;
       spec.memory = node.memory;
+      spec.code = node.code.value_or(node.memory);
       spec.wait_states = static_cast<int>(wait);
       spec.where = at(s.line, node.column);
       topology_.nodes.push_back(std::move(spec));

@@ -24,7 +24,8 @@ struct NodeSpec {
   std::string name;               // "master" or "worker[3]"
   std::string type = "T800";      // "T800" or "T805", as written
   std::string speed_mhz = "20";   // as written, one of "17.5", "20", "22.5", "25", "30", "35"
-  MemoryKind memory = MemoryKind::onchip;
+  MemoryKind memory = MemoryKind::onchip;  // the workspaces (MEMORY)
+  MemoryKind code = MemoryKind::onchip;    // the code (CODE; as MEMORY when not given)
   int wait_states = 0;            // 0..15, only non-zero with external memory
   SourceLocation where;           // the node's name in its NODE line
 };

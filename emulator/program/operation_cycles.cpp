@@ -28,8 +28,8 @@ std::vector<std::uint64_t> operation_cycles(const Controller& controller, const 
       cycles.push_back(p.take_pending());
     }
   };
-  if (controller.precision(values) == Precision::real64) measure(controller.create<double>(p, memory, values));
-  else measure(controller.create<float>(p, memory, values));
+  if (controller.precision(values) == Precision::real64) measure(controller.create<double>(p, cpu.memory(), values));
+  else measure(controller.create<float>(p, cpu.memory(), values));
   return cycles;
 }
 

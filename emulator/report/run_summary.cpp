@@ -31,7 +31,10 @@ std::string format_text(const RunSummary& s, Detail detail) {
   line(fmt::format("t800emu {} - topology {} - program {}{}", s.version, s.topology, s.program,
                    s.description.empty() ? "" : " (" + s.description + ")"));
   if (!brief) {
-    for (const auto& p : s.processors) line(fmt::format("  processor {}: {}, {}", p.name, p.type, p.memory));
+    for (const auto& p : s.processors) {
+      line(fmt::format("  processor {}: {}, {}; workspace {} bytes, code {} bytes, on-chip {} of {} bytes", p.name, p.type,
+                       p.memory, p.workspace_bytes, p.code_bytes, p.onchip_bytes, p.onchip_capacity));
+    }
   }
   if (s.periodic) line(fmt::format("  {} periods of {:.0f} us, {:.3f} s emulated", s.periods, s.period_us, s.emulated_s));
   else line(fmt::format("  {:.6f} s emulated", s.emulated_s));
@@ -152,7 +155,9 @@ std::string format_json(const RunSummary& s, Detail detail) {
   } else {
     auto& procs = j["processors"] = nlohmann::ordered_json::array();
     for (const auto& p : s.processors) {
-      procs.push_back({{"name", p.name}, {"type", p.type}, {"memory", p.memory}, {"busy_share", p.busy_share},
+      procs.push_back({{"name", p.name}, {"type", p.type}, {"memory", p.memory}, {"workspace_bytes", p.workspace_bytes},
+                       {"code_bytes", p.code_bytes}, {"onchip_bytes", p.onchip_bytes}, {"onchip_capacity", p.onchip_capacity},
+                       {"busy_share", p.busy_share},
                        {"busy_high_share", p.busy_high_share}, {"preemptions", p.preemptions},
                        {"timeslices", p.timeslices}});
     }

@@ -32,6 +32,11 @@ struct ProcessorSummary {
   std::string name;
   std::string type;         // "T800-20"
   std::string memory;       // "on-chip" / "external, 2 wait states"
+  // The memory map (docs/cost-model.md, "The memory map"): the workspaces of its processes at
+  // their peaks with the scheduler's words below each, the code bytes its kernels ran (each
+  // routine once), and the on-chip RAM they take with the reserved low words.
+  std::uint64_t workspace_bytes = 0, code_bytes = 0, onchip_bytes = 0;
+  std::uint64_t onchip_capacity = 0;
   double busy_share = 0;    // of the emulated time
   double busy_high_share = 0;
   std::uint64_t preemptions = 0, timeslices = 0;

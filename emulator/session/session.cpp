@@ -86,8 +86,23 @@ Resolved resolve(const Registry& registry, const Scenario& scenario) {
 }
 
 std::string memory_text(const t800::MemoryConfig& m) {
-  if (!m.external) return "on-chip RAM";
-  return fmt::format("external memory, {} wait state{}", m.wait_states, m.wait_states == 1 ? "" : "s");
+  using t800::MemoryPlace;
+  if (m.all_onchip()) return "on-chip RAM";
+  const std::string waits = fmt::format("{} wait state{}", m.wait_states, m.wait_states == 1 ? "" : "s");
+  if (m.workspace == MemoryPlace::external && m.code == MemoryPlace::external) return "external memory, " + waits;
+  if (m.code == MemoryPlace::external) return "workspace on-chip, code in external memory, " + waits;
+  return "workspace in external memory, " + waits + ", code on-chip";
+}
+
+// A processor whose on-chip part of the memory map exceeds the 4 KB: a warning at its NODE line.
+std::string onchip_overflow(const net::NodeSpec& node, const t800::MemoryMap& m, const t800::MemoryConfig& c) {
+  std::string parts = fmt::format("{} reserved", t800::facts::onchip_reserved_bytes);
+  if (c.workspace == t800::MemoryPlace::onchip) parts += fmt::format(", workspace {}", m.workspace_bytes);
+  if (c.code == t800::MemoryPlace::onchip) parts += fmt::format(", code {}", m.code_bytes);
+  return fmt::format("{}:{}:{}: node {}: MEMORY onchip needs {} bytes of on-chip RAM ({}), more than its {}{}",
+                     node.where.file, node.where.line, node.where.column, node.name, m.onchip_bytes, parts,
+                     t800::facts::onchip_bytes,
+                     c.code == t800::MemoryPlace::onchip ? " (CODE external puts the code in external memory)" : "");
 }
 
 std::string timer_name(std::uint32_t tick_ns) { return tick_ns == t800::facts::timer1_tick_ns ? "timer 1" : "timer 0"; }
@@ -145,6 +160,12 @@ report::RunSummary summarise(const net::Topology& topology, const Resolved& s, n
     p.name = cpu->name();
     p.type = topology.nodes[r.processors.size()].type + "-" + cpu->clock().grade();
     p.memory = memory_text(cpu->memory());
+    const t800::MemoryMap map = t800::memory_map(cpu->memory_use(), cpu->memory());
+    p.workspace_bytes = map.workspace_bytes;
+    p.code_bytes = map.code_bytes;
+    p.onchip_bytes = map.onchip_bytes;
+    p.onchip_capacity = static_cast<std::uint64_t>(t800::facts::onchip_bytes);
+    if (!map.fits_onchip()) r.warnings.push_back(onchip_overflow(topology.nodes[r.processors.size()], map, cpu->memory()));
     p.busy_share = static_cast<double>(cpu->busy().ps()) / e;
     p.busy_high_share = static_cast<double>(cpu->busy(occam::Priority::high).ps()) / e;
     p.preemptions = cpu->preemptions();

@@ -91,34 +91,34 @@ inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> k
     {"mint", 2, 2, 0, "T4NB 1 + pfix (opr #42)", 'M'},
     {"ldtimer", 3, 2, 0, "T4NB 2 + pfix (opr #22)", 'M'},
     {"tin (time past)", 5, 2, 0, "T4NB 4 + pfix (opr #2B)", 'M'},
-    {"tin (waits)", 31, 2, 0, "T4NB 30 + pfix", 'M'},
-    {"alt", 3, 2, 0, "T4NB 2 + pfix", 'M'},
-    {"talt", 5, 2, 0, "T4NB §2b/§8 4 + pfix (opr #4E); starts an ALT with a timer guard", 'M'},
-    {"altend", 5, 2, 0, "T4NB 4 + pfix", 'M'},
-    {"altwt (guard ready)", 6, 2, 0, "T4NB 5 + pfix", 'M'},
-    {"altwt (waits)", 18, 2, 0, "T4NB 17 + pfix", 'M'},
-    {"taltwt (time past)", 16, 2, 0, "T4NB §2b/§8 15 + pfix (opr #51); also when a guard is ready", 'M'},
-    {"taltwt (waits)", 49, 2, 0, "T4NB §2b/§8 48 (time in future, deschedules) + pfix (opr #51)", 'M'},
-    {"enbc (ready)", 8, 2, 0, "T4NB 7 + pfix", 'M'},
-    {"enbc (not ready)", 6, 2, 0, "T4NB 5 + pfix", 'M'},
-    {"enbs", 4, 2, 0, "T4NB 3 + pfix", 'M'},
-    {"enbt", 9, 2, 0, "T4NB 8 + pfix", 'M'},
-    {"disc", 9, 2, 0, "T4NB 8 + pfix", 'M'},
-    {"diss", 5, 2, 0, "T4NB 4 + pfix", 'M'},
-    {"dist", 24, 2, 0, "T4NB 23 + pfix", 'M'},
-    {"startp", 12, 1, 0, "T4NB (opr 13)", 'M'},
-    {"endp", 13, 1, 0, "T4NB (opr 3)", 'M'},
+    {"tin (waits)", 31, 2, 3, "T4NB 30 + pfix; words: Wptr-5 time, Wptr-4 and a neighbour's timer link (§8, L)", 'M'},
+    {"alt", 3, 2, 1, "T4NB 2 + pfix; words: the ALT state at Wptr-3 (§8, L)", 'M'},
+    {"talt", 5, 2, 2, "T4NB §2b/§8 4 + pfix (opr #4E); starts an ALT with a timer guard; words: Wptr-3, Wptr-4 (§8, L)", 'M'},
+    {"altend", 5, 2, 1, "T4NB 4 + pfix; words: the chosen offset at Wptr 0 (L)", 'M'},
+    {"altwt (guard ready)", 6, 2, 2, "T4NB 5 + pfix; words: Wptr 0, Wptr-3 (§8, L)", 'M'},
+    {"altwt (waits)", 18, 2, 3, "T4NB 17 + pfix; words: Wptr 0, Wptr-3, Iptr at Wptr-1 (§8, L)", 'M'},
+    {"taltwt (time past)", 16, 2, 3, "T4NB §2b/§8 15 + pfix (opr #51); also when a guard is ready; words: Wptr 0, -3, -5 (§8, L)", 'M'},
+    {"taltwt (waits)", 49, 2, 5, "T4NB §2b/§8 48 (time in future, deschedules) + pfix (opr #51); words: Wptr 0, -1, -3, -4, -5 (§8, L)", 'M'},
+    {"enbc (ready)", 8, 2, 2, "T4NB 7 + pfix; words: the channel word, Wptr-3 (§8, L)", 'M'},
+    {"enbc (not ready)", 6, 2, 2, "T4NB 5 + pfix; words: the channel word read, then written (§8, L)", 'M'},
+    {"enbs", 4, 2, 1, "T4NB 3 + pfix; words: Wptr-3 (§8, L)", 'M'},
+    {"enbt", 9, 2, 2, "T4NB 8 + pfix; words: Wptr-4, Wptr-5 (§8, L)", 'M'},
+    {"disc", 9, 2, 3, "T4NB 8 + pfix; words: the channel word, Wptr 0 read and written (§8, L)", 'M'},
+    {"diss", 5, 2, 2, "T4NB 4 + pfix; words: Wptr 0 read and written (L)", 'M'},
+    {"dist", 24, 2, 3, "T4NB 23 + pfix; words: Wptr-5, Wptr 0 read and written (§8, L)", 'M'},
+    {"startp", 12, 1, 2, "T4NB (opr 13); words: the new Iptr at its Wptr-1, the queue link (§8, L)", 'M'},
+    {"endp", 13, 1, 3, "T4NB (opr 3); words: the join count read and written, the label read (L)", 'M'},
     {"stopp", 12, 2, 0, "T4NB 11 + pfix", 'M'},
     {"runp", 11, 2, 0, "T4NB 10 + pfix", 'M'},
-    {"in (+2w)", 19, 1, 0, "T4NB 2w+19, w = words (opr 7)", 'M'},
-    {"out (+2w)", 19, 1, 0, "T4NB 2w+19, w = words (opr 11)", 'M'},
-    {"outword", 23, 1, 0, "T4NB 23 (DZ says 25); opr #F, one byte: no pfix (t800-timing.md §1)", 'L'},
+    {"in (+2w)", 19, 1, 4, "T4NB 2w+19, w = words (opr 7); words: the channel word read and written, Wptr-1, Wptr-3 (§8, L); the copy's 2w apart", 'M'},
+    {"out (+2w)", 19, 1, 4, "T4NB 2w+19, w = words (opr 11); words as in", 'M'},
+    {"outword", 23, 1, 7, "T4NB 23 (DZ says 25); opr #F, one byte: no pfix (t800-timing.md §1); words: as out, its word stored at Wptr 0, and copied (2)", 'L'},
     // On a link channel the CPU sets up the link engine's registers and deschedules; the link
     // moves the bytes by DMA (§6 "Link engine" [DZ-links]). So the CPU's part is 2w+19 less the
     // 2w of the word copy it does for a soft channel (§2b: w = words copied): derived, L.
-    {"in (link channel)", 19, 1, 0, "T4NB 2w+19 less the 2w copy, done by the link's DMA [DZ-links] (derived)", 'L'},
-    {"out (link channel)", 19, 1, 0, "T4NB 2w+19 less the 2w copy, done by the link's DMA [DZ-links] (derived)", 'L'},
-    {"outword (link channel)", 21, 1, 0, "T4NB outword 23 less one word's copy (2), done by the link's DMA (derived)", 'L'},
+    {"in (link channel)", 19, 1, 2, "T4NB 2w+19 less the 2w copy, done by the link's DMA [DZ-links] (derived); words: Wptr-1, Wptr-3 (L)", 'L'},
+    {"out (link channel)", 19, 1, 2, "T4NB 2w+19 less the 2w copy, done by the link's DMA [DZ-links] (derived); words: Wptr-1, Wptr-3 (L)", 'L'},
+    {"outword (link channel)", 21, 1, 3, "T4NB outword 23 less one word's copy (2), done by the link's DMA (derived); words: Wptr-1, Wptr-3, its word at Wptr 0 (L)", 'L'},
     {"testerr", 3, 2, 0, "T4NB 2 + pfix", 'M'},
     {"bsub", 1, 1, 0, "T4NB §2b (opr 2)", 'M'},
     {"lb", 5, 1, 1, "T4NB §2b (opr 1)", 'M'},
@@ -205,6 +205,14 @@ inline constexpr std::int64_t preempt_latency_cycles = 19;    // §5: interrupt 
 inline constexpr std::int64_t preempt_latency_max_cycles = 58;
 inline constexpr std::int64_t onchip_bytes = 4096;            // §0 [DZ-memloc]
 inline constexpr std::int64_t external_min_cycles = 3;        // §3: one word per 3 cycles [T805DS-feat]
+// §0 [DZ-memloc]: link and event words, the timer queue heads and the interrupt save area take
+// on-chip RAM up to MemStart = 0x80000070; a program's workspace and code start there.
+inline constexpr std::int64_t onchip_reserved_bytes = 0x70;
+// §8 [DZ-cpu], [DZ-const]: the scheduler keeps a process's Iptr, queue link, ALT state, timer
+// link and time in the five words below its Wptr.
+inline constexpr std::int64_t process_reserved_words = 5;
+// §1 [T4NB]: instructions are fetched a word (4 bytes) at a time.
+inline constexpr std::int64_t fetch_bytes = 4;
 inline constexpr std::int64_t link_data_bits = 11;            // §6: start, 1, 8 data, stop [DZ-links]
 inline constexpr std::int64_t link_ack_bits = 2;              // §6 [DZ-links]
 // §6: a T8 answers a data start bit with an ack after ~5-6 bit times, and sends its next data
@@ -227,7 +235,7 @@ inline constexpr std::array<SpeedGrade, 6> speed_grades = {{
 inline constexpr int max_wait_states = 15;  // §3: MemWait 0..15 extra cycles [T805DS-feat]
 }  // namespace facts
 
-inline constexpr std::array<Fact, 15> kFacts = {{
+inline constexpr std::array<Fact, 18> kFacts = {{
     {"ClockIn", facts::clock_in_khz, "kHz", "§0 [T805DS-feat]", 'H'},
     {"timer 0 tick (high priority)", facts::timer0_tick_ns, "ns", "§5 [T4NB], [ED-pc]", 'H'},
     {"timer 1 tick (low priority)", facts::timer1_tick_ns, "ns", "§5 [T4NB], [NC-tem]", 'H'},
@@ -237,6 +245,9 @@ inline constexpr std::array<Fact, 15> kFacts = {{
     {"preemption latency, maximum (not charged)", facts::preempt_latency_max_cycles, "cycles", "§5 interrupt latency max [T4NB]", 'M'},
     {"on-chip RAM", facts::onchip_bytes, "bytes", "§0 [DZ-memloc]", 'M'},
     {"external memory cycle, minimum", facts::external_min_cycles, "cycles", "§3 [T805DS-feat], [T400DS-feat]", 'M'},
+    {"on-chip RAM below MemStart (reserved)", facts::onchip_reserved_bytes, "bytes", "§0 [DZ-memloc]", 'M'},
+    {"words below a process's Wptr (scheduler)", facts::process_reserved_words, "words", "§8 [DZ-cpu], [DZ-const]", 'M'},
+    {"instruction fetch", facts::fetch_bytes, "bytes", "§1 [T4NB]: a word at a time", 'M'},
     {"link data packet", facts::link_data_bits, "bit times", "§6 [DZ-links], [MAME-link]", 'H'},
     {"link acknowledge packet", facts::link_ack_bits, "bit times", "§6 [DZ-links], [MAME-link]", 'H'},
     {"ack sent after data start bit", facts::link_ack_delay_half_bits, "half bit times", "§6 [UZ-661] ~5-6 bit times", 'M'},

@@ -5,6 +5,7 @@
 
 #include "emulator/occam/probe.hpp"
 #include "emulator/t800/cost_table.hpp"
+#include "emulator/t800/workspace.hpp"
 
 namespace t800emu::t800 {
 
@@ -15,7 +16,9 @@ constexpr std::uint32_t words(std::uint32_t bytes) { return (bytes + 3) / 4; }
 }  // namespace
 
 Processor::Processor(sim::Kernel& k, std::string name, Clock clock, MemoryConfig memory)
-    : kernel_(k), name_(std::move(name)), clock_(clock), memory_(memory) {}
+    : kernel_(k), name_(std::move(name)), clock_(clock), memory_(memory) {
+  memory_.use = &memory_use_;
+}
 
 Processor::~Processor() = default;
 
@@ -352,69 +355,73 @@ namespace {
 // from -1 to -256 needs one nfix (t800-timing.md §1).
 constexpr std::int64_t kBranchWorkspaceOffset = -4;
 
-constexpr std::uint32_t operation_cycles(occam::Operation op, std::uint32_t bytes) {
+constexpr Cost operation_cost(occam::Operation op, std::uint32_t bytes) {
   using occam::Operation;
-  const auto setup = [bytes] {
-    return cyc(Instr::ldlp) + cyc(Instr::ldl) + cyc(Instr::ldc) + static_cast<std::uint32_t>(prefix_bytes(bytes));
-  };
+  const auto c = [](Instr i, std::int64_t operand = 0) { return Cost::of(i, operand); };
+  const Cost setup = c(Instr::ldlp) + c(Instr::ldl) + c(Instr::ldc, bytes);
   switch (op) {
     case Operation::output:
-      if (bytes == 4) return 2 * cyc(Instr::ldl) + cyc(Instr::outword);
-      return setup() + cyc(Instr::out_base) + 2 * words(bytes);
-    case Operation::input: return setup() + cyc(Instr::in_base) + 2 * words(bytes);
-    case Operation::alt_start: return cyc(Instr::alt);
-    case Operation::timer_alt_start: return cyc(Instr::talt);
-    case Operation::enable_channel_ready: return cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::enbc_ready);
-    case Operation::enable_channel_not_ready: return cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::enbc_not_ready);
-    case Operation::enable_timer: return cyc(Instr::ldl) + cyc(Instr::ldc) + cyc(Instr::enbt);
-    case Operation::enable_skip: return cyc(Instr::ldc) + cyc(Instr::enbs);
-    case Operation::alt_wait_ready: return cyc(Instr::altwt_ready);
-    case Operation::alt_wait_block: return cyc(Instr::altwt_wait);
-    case Operation::timer_alt_wait_ready: return cyc(Instr::taltwt_ready);
-    case Operation::timer_alt_wait_block: return cyc(Instr::taltwt_wait);
-    case Operation::disable_channel: return 2 * cyc(Instr::ldc) + cyc(Instr::ldl) + cyc(Instr::disc);
-    case Operation::disable_timer: return 2 * cyc(Instr::ldc) + cyc(Instr::ldl) + cyc(Instr::dist);
-    case Operation::disable_skip: return 2 * cyc(Instr::ldc) + cyc(Instr::diss);
-    case Operation::alt_end: return cyc(Instr::altend);
-    case Operation::timer_read: return cyc(Instr::ldtimer) + cyc(Instr::stl);
-    case Operation::timer_wait_past: return cyc(Instr::ldl) + cyc(Instr::tin_past);
-    case Operation::timer_wait_block: return cyc(Instr::ldl) + cyc(Instr::tin_wait);
+      if (bytes == 4) return c(Instr::ldl) + c(Instr::ldl) + c(Instr::outword);
+      return setup + c(Instr::out_base) + Cost::copy(words(bytes));
+    case Operation::input: return setup + c(Instr::in_base) + Cost::copy(words(bytes));
+    case Operation::alt_start: return c(Instr::alt);
+    case Operation::timer_alt_start: return c(Instr::talt);
+    case Operation::enable_channel_ready: return c(Instr::ldl) + c(Instr::ldc) + c(Instr::enbc_ready);
+    case Operation::enable_channel_not_ready: return c(Instr::ldl) + c(Instr::ldc) + c(Instr::enbc_not_ready);
+    case Operation::enable_timer: return c(Instr::ldl) + c(Instr::ldc) + c(Instr::enbt);
+    case Operation::enable_skip: return c(Instr::ldc) + c(Instr::enbs);
+    case Operation::alt_wait_ready: return c(Instr::altwt_ready);
+    case Operation::alt_wait_block: return c(Instr::altwt_wait);
+    case Operation::timer_alt_wait_ready: return c(Instr::taltwt_ready);
+    case Operation::timer_alt_wait_block: return c(Instr::taltwt_wait);
+    case Operation::disable_channel: return c(Instr::ldc) + c(Instr::ldc) + c(Instr::ldl) + c(Instr::disc);
+    case Operation::disable_timer: return c(Instr::ldc) + c(Instr::ldc) + c(Instr::ldl) + c(Instr::dist);
+    case Operation::disable_skip: return c(Instr::ldc) + c(Instr::ldc) + c(Instr::diss);
+    case Operation::alt_end: return c(Instr::altend);
+    case Operation::timer_read: return c(Instr::ldtimer) + c(Instr::stl);
+    case Operation::timer_wait_past: return c(Instr::ldl) + c(Instr::tin_past);
+    case Operation::timer_wait_block: return c(Instr::ldl) + c(Instr::tin_wait);
     // occ21 -t800 (occ21-asm on a PAR of 2 and of 3 branches): `ldc n; stl count; ldc join -
     // here; ldpi; stl label` once, then `ldc code; ldlp -k; startp` for every branch but the
     // first, which the parent runs itself, and `ldlp label; endp` at the end of every branch. A
     // branch's workspace lies below the parent's, so its ldlp offset is negative: one nfix for
     // offsets down to -256 (kBranchWorkspaceOffset). Jump offsets are taken as short, as
     // everywhere in the SDK (docs/cost-model.md); KRoC's getpas is not T800 code.
-    case Operation::par_start: return 2 * cyc(Instr::ldc) + 2 * cyc(Instr::stl) + cyc(Instr::ldpi);
+    case Operation::par_start: return c(Instr::ldc) + c(Instr::ldc) + c(Instr::stl) + c(Instr::stl) + c(Instr::ldpi);
     case Operation::start_process:
-      return cyc(Instr::ldc) + cyc(Instr::ldlp) + static_cast<std::uint32_t>(prefix_bytes(kBranchWorkspaceOffset)) +
-             cyc(Instr::startp);
-    case Operation::end_process: return cyc(Instr::ldlp) + cyc(Instr::endp);
+      return c(Instr::ldc) + c(Instr::ldlp, kBranchWorkspaceOffset) + c(Instr::startp);
+    case Operation::end_process: return c(Instr::ldlp) + c(Instr::endp);
     // A link channel: the same sequence, with the CPU's part of the instruction only (the link
     // engine moves the words: cost_table.hpp, "in (link channel)").
     case Operation::link_output:
-      if (bytes == 4) return 2 * cyc(Instr::ldl) + cyc(Instr::outword_link);
-      return setup() + cyc(Instr::out_link);
-    case Operation::link_input: return setup() + cyc(Instr::in_link);
+      if (bytes == 4) return c(Instr::ldl) + c(Instr::ldl) + c(Instr::outword_link);
+      return setup + c(Instr::out_link);
+    case Operation::link_input: return setup + c(Instr::in_link);
   }
-  return 0;
+  return Cost{};
 }
 
 // The sequences without a message, looked up: they are charged at every ALT, timer and PAR.
 constexpr std::size_t kOperations = static_cast<std::size_t>(occam::Operation::link_input) + 1;
-constexpr auto kOperationCycles = [] {
-  std::array<std::uint32_t, kOperations> t{};
-  for (std::size_t i = 0; i < kOperations; ++i) t[i] = operation_cycles(static_cast<occam::Operation>(i), 0);
+constexpr auto kOperationCosts = [] {
+  std::array<Cost, kOperations> t{};
+  for (std::size_t i = 0; i < kOperations; ++i) t[i] = operation_cost(static_cast<occam::Operation>(i), 0);
   return t;
 }();
 }  // namespace
 
 std::uint32_t Processor::cycles(occam::Operation op, std::uint32_t bytes) const {
   using occam::Operation;
-  if (op == Operation::output || op == Operation::input || op == Operation::link_output || op == Operation::link_input) {
-    return operation_cycles(op, bytes);
-  }
-  return kOperationCycles[static_cast<std::size_t>(op)];
+  const Cost c = op == Operation::output || op == Operation::input || op == Operation::link_output || op == Operation::link_input
+                     ? operation_cost(op, bytes)
+                     : kOperationCosts[static_cast<std::size_t>(op)];
+  if (memory_.all_onchip()) [[likely]] return static_cast<std::uint32_t>(c.cycles());
+  // External memory (docs/cost-model.md, "External memory"): the sequence's data words in an
+  // external workspace, and its instruction fetches from external code, a word of 4 bytes each.
+  fetch_bytes_ += c.code_bytes();
+  const std::uint32_t fetches = fetch_bytes_ / static_cast<std::uint32_t>(facts::fetch_bytes);
+  fetch_bytes_ %= static_cast<std::uint32_t>(facts::fetch_bytes);
+  return static_cast<std::uint32_t>(c.cycles() + c.data_words() * memory_.data_extra() + fetches * memory_.fetch_extra());
 }
 
 }  // namespace t800emu::t800

@@ -17,6 +17,7 @@
 #include "emulator/sim/kernel.hpp"
 #include "emulator/t800/clock.hpp"
 #include "emulator/t800/memory.hpp"
+#include "emulator/t800/memory_use.hpp"
 #include "emulator/t800/ready_queue.hpp"
 
 namespace t800emu::t800 {
@@ -32,7 +33,9 @@ class Processor final : public occam::Scheduler {
   sim::Kernel& kernel() override { return kernel_; }
   const std::string& name() const override { return name_; }
   const Clock& clock() const { return clock_; }
+  // The memory layout, with `use` pointing at this processor's memory map.
   const MemoryConfig& memory() const { return memory_; }
+  const MemoryUse& memory_use() const { return memory_use_; }
 
   Process& create(std::string name, Priority pri) override;
   Process& create(occam::BranchName name, Priority pri) override;
@@ -101,7 +104,9 @@ class Processor final : public occam::Scheduler {
   sim::Kernel& kernel_;
   std::string name_;
   Clock clock_;
+  MemoryUse memory_use_;
   MemoryConfig memory_;
+  mutable std::uint32_t fetch_bytes_ = 0;  // code bytes of the sequences below one fetch, carried
 
   occam::ProcessTable processes_;
   std::vector<Process*> woken_by_links_;  // at this instant, made ready at its end

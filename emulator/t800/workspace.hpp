@@ -8,6 +8,7 @@
 #include "emulator/occam/process.hpp"
 #include "emulator/t800/cost_table.hpp"
 #include "emulator/t800/memory.hpp"
+#include "emulator/t800/memory_use.hpp"
 
 namespace t800emu::t800 {
 
@@ -34,6 +35,8 @@ class Cost {
     const auto n = static_cast<std::uint64_t>(prefix_bytes(operand));
     return Cost(n, n, 0);
   }
+  // A soft channel's copy of w words: 2w cycles (t800-timing.md §2b), each word read and written.
+  static constexpr Cost copy(std::uint64_t w) { return Cost(2 * w, 0, 2 * w); }
   // Cycles that are neither code nor data (the operand-dependent part of prod, shl, ...).
   static constexpr Cost cycles_only(std::uint64_t cycles) { return Cost(cycles, 0, 0); }
 
@@ -66,14 +69,24 @@ constexpr Cost selector_cost(Instr i) {
 class Workspace {
  public:
   Workspace(occam::Process& p, MemoryConfig memory, CompileOptions options = {})
-      : process_(&p), memory_(memory), options_(options) {}
+      : process_(&p),
+        memory_(memory),
+        options_(options),
+        use_(memory.use != nullptr ? &memory.use->part(&p) : nullptr),
+        external_(memory.any_external()) {}
+  ~Workspace() {
+    if (use_ != nullptr) use_->live_words -= next_slot_;
+  }
+  Workspace(const Workspace&) = delete;
+  Workspace& operator=(const Workspace&) = delete;
 
   // Charge an instruction sequence. Charging a sequence at once is the same as charging its
   // instructions one by one: the external-memory fetch count carries its remainder across
   // charges, so it is the floor of all code bytes so far over 4 either way.
   [[gnu::always_inline]] void charge(Cost c) {
     std::uint64_t cycles = c.cycles();
-    if (memory_.external) [[unlikely]] cycles += external_cost(c);
+    if (use_ != nullptr && use_->repeats == 0) [[unlikely]] memory_.use->add_code(c.code_bytes());
+    if (external_) [[unlikely]] cycles += external_cost(c);
     process_->charge(cycles);
   }
   // Charge one instruction; `operand` decides its pfix/nfix bytes (one cycle each).
@@ -91,6 +104,10 @@ class Workspace {
   std::uint16_t allocate(std::uint16_t words) {
     const std::uint16_t slot = next_slot_;
     next_slot_ = static_cast<std::uint16_t>(next_slot_ + words);
+    if (use_ != nullptr) {
+      use_->live_words += words;
+      if (use_->live_words > use_->peak_words) use_->peak_words = use_->live_words;
+    }
     return slot;
   }
   std::uint16_t size_words() const { return next_slot_; }
@@ -98,30 +115,58 @@ class Workspace {
   // loop body takes the same slots in every iteration, and a declaration after a loop takes the
   // slots its control block had (the kernel SDK's loops call it; control_flow.hpp).
   void release(std::uint16_t first) {
-    if (first < next_slot_) next_slot_ = first;
+    if (first < next_slot_) {
+      if (use_ != nullptr) use_->live_words -= next_slot_ - first;
+      next_slot_ = first;
+    }
   }
 
   bool error_checks() const { return options_.error_checks; }
   const CompileOptions& options() const { return options_; }
   const MemoryConfig& memory() const { return memory_; }
   occam::Process& process() const { return *process_; }
+  MemoryUse::ProcessPart* memory_use() const { return use_; }
 
  private:
-  // External memory (t800-timing.md §3, modelling suggestion L): each data word and each
-  // 4-byte instruction fetch costs the external cycle minus the on-chip cycle.
+  // External memory (t800-timing.md §3, modelling suggestion L): each data word in an external
+  // workspace and each 4-byte instruction fetch from external code costs the external cycle
+  // minus the on-chip cycle.
   std::uint64_t external_cost(Cost c) {
-    const std::uint32_t extra = memory_.extra_cycles_per_word();
     fetch_bytes_ += c.code_bytes();
-    const std::uint64_t fetches = fetch_bytes_ / 4;
-    fetch_bytes_ %= 4;
-    return (c.data_words() + fetches) * extra;
+    const std::uint64_t fetches = fetch_bytes_ / facts::fetch_bytes;
+    fetch_bytes_ %= facts::fetch_bytes;
+    return c.data_words() * memory_.data_extra() + fetches * memory_.fetch_extra();
   }
 
   occam::Process* process_;
   MemoryConfig memory_;
   CompileOptions options_;
+  MemoryUse::ProcessPart* use_;
+  bool external_;
   std::uint16_t next_slot_ = 0;
   std::uint32_t fetch_bytes_ = 0;
+};
+
+// A routine's code is counted once on a processor, the first time it runs (docs/cost-model.md,
+// "The memory map"): while one already counted runs (a second call of SIN, IEEE64QUOTREM's second
+// call in DARGUMENT.REDUCE, a loop's next iteration), the code count of its process pauses; a
+// routine run for the first time inside one counts.
+class CodeOnce {
+ public:
+  CodeOnce(Workspace& ws, std::string_view routine) : part_(ws.memory_use()) {
+    if (part_ == nullptr) return;
+    saved_ = part_->repeats;
+    part_->repeats = ws.memory().use->first_call(routine) ? 0 : saved_ + 1;
+  }
+  ~CodeOnce() {
+    if (part_ != nullptr) part_->repeats = saved_;
+  }
+  CodeOnce(const CodeOnce&) = delete;
+  CodeOnce& operator=(const CodeOnce&) = delete;
+
+ private:
+  MemoryUse::ProcessPart* part_;
+  int saved_ = 0;
 };
 
 }  // namespace t800emu::t800

@@ -88,6 +88,7 @@ Division real_idiv(Workspace& ws, Word hi, Word lo, Word guard, Two y) {
   // The caller: ldlp Yfrac; stl 0 (the fourth parameter); ldl Xfrac[lo]; ldl Xfrac[hi]; ldl Guard.
   seq(ws, {Instr::ldlp, Instr::stl, Instr::ldl, Instr::ldl, Instr::ldl});
   ws.op(Instr::call, kLibraryCallOffset);
+  const t800::CodeOnce once(ws, "RealIDiv");
   ws.op(Instr::ajw, -8);  // Quot, Rem.Hi, Rem.Lo, Carry, Borrow, W[3]
   Division d{};
   // IF Yfrac[hi] = Hi
@@ -182,6 +183,7 @@ QuotRem ieee64_quotrem(Workspace& ws, double x, double y) {
   const Two X = split(xb), Y = split(yb);  // VAL [2]INT X RETYPES X: [hi] is first
   // The caller has loaded the three addresses (the hidden Result, X, Y).
   ws.op(Instr::call, kLibraryCallOffset);
+  const t800::CodeOnce once(ws, "IEEE64QUOTREM");
   ws.op(Instr::ajw, -14);  // Error, Quotient, Xexp, Yexp, Xfrac, Yfrac, Carry, Guard, Places, Ans; slot 0 for RealIDiv
 
   // Xfrac [hi], Xfrac [lo] := SHIFTLEFT (X [hi], X [lo], DRealShift), and Yfrac

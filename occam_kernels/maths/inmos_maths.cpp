@@ -85,7 +85,7 @@ void non_finite(Workspace& ws, Real32& rwork, const Real32& x) {
 }
 
 Fp<float> sin_body(Workspace& caller, float X) {
-  Frame f(caller);
+  Frame f(caller, "SIN");
   Workspace& ws = f.ws;
   Real32 rwork(ws), xwork(ws), g(ws);
   Int32 n(ws);
@@ -116,7 +116,7 @@ Fp<float> sin_body(Workspace& caller, float X) {
 }
 
 Fp<float> cos_body(Workspace& caller, float X) {
-  Frame f(caller);
+  Frame f(caller, "COS");
   Workspace& ws = f.ws;
   Real32 rwork(ws), xwork(ws), g(ws);
   Int32 n(ws), odd_flag(ws);

@@ -3,6 +3,8 @@
 // inmos_maths_real64.cpp, REAL64 DSIN/DCOS and the routines DSIN calls): docs/cost-model.md,
 // "The library call convention".
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
 #include "emulator/t800/costed.hpp"
 
@@ -17,12 +19,15 @@ inline constexpr std::int64_t kLibraryCallOffset = 0x400;
 struct Frame {
   t800::Workspace& caller;
   t800::Workspace ws;
-  explicit Frame(t800::Workspace& c) : caller(c), ws(c.process(), c.memory(), c.options()) {}
+  std::string_view routine;
+  std::optional<t800::CodeOnce> once;  // the routine's code counts once on a processor (memory map)
+  Frame(t800::Workspace& c, std::string_view name) : caller(c), ws(c.process(), c.memory(), c.options()), routine(name) {}
 
   // call; ajw -size (one nfix).
   void enter() {
     ws.allocate(1);  // Iptr saved by call
     caller.op(t800::Instr::call, kLibraryCallOffset);
+    once.emplace(ws, routine);
     ws.op(t800::Instr::ajw, -static_cast<std::int64_t>(ws.size_words()));
   }
   // ajw +size; ret.

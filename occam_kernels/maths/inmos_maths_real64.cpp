@@ -99,6 +99,7 @@ bool argument_reduce(Workspace& ws, Real64& xwork, Int32& n, Int32& ok, double x
   ws.op(Instr::ldc, t800::kConstantTableOffset);
   seq(ws, {Instr::ldpi, Instr::ldl});
   ws.op(Instr::call, kLibraryCallOffset);
+  const t800::CodeOnce once(ws, "DARGUMENT.REDUCE");
   ws.op(Instr::ajw, -8);
   for (int i = 0; i < 2; ++i) {  // exp1, frac := SHIFTLEFT (0, (Y.int[hi] << 1), DRealShift)
     ws.op(Instr::ldc, 0);
@@ -156,7 +157,7 @@ bool argument_reduce(Workspace& ws, Real64& xwork, Int32& n, Int32& ok, double x
 }
 
 Fp<double> dsin_body(Workspace& caller, double X) {
-  Frame f(caller);
+  Frame f(caller, "DSIN");
   Workspace& ws = f.ws;
   Real64 rwork(ws), xwork(ws), g(ws);
   Int32 n(ws), ok(ws);
@@ -183,7 +184,7 @@ Fp<double> dsin_body(Workspace& caller, double X) {
 }
 
 Fp<double> dcos_body(Workspace& caller, double X) {
-  Frame f(caller);
+  Frame f(caller, "DCOS");
   Workspace& ws = f.ws;
   Real64 rwork(ws), xwork(ws), g(ws), xn(ws);
   Int32 n(ws);

@@ -106,6 +106,7 @@ struct Master {
 // Takes one result message from whichever child link has one and stores its values.
 template <class F>
 sim::Task receive_result(occam::Process& p, Master<F>& m) {
+  const t800::CodeOnce once(m.ws, "farm receive result");
   int chosen = -1;
   co_await m.results.select(p, chosen);
   FarmChannel& from = *m.up[static_cast<std::size_t>(chosen)];
@@ -133,6 +134,7 @@ sim::Task send_work(occam::Process& p, Master<F>& m, std::size_t op, std::size_t
   // header := [op, worker, n]; buffer := operands; out header; out buffer
   const program::Operation& s = m.shape.operations[op];
   t800::Workspace& ws = m.ws;
+  const t800::CodeOnce once(ws, "farm send work");
   ws.op(Instr::ldc, static_cast<std::int64_t>(op));
   ws.op(Instr::stl, m.header_slot);
   ws.op(Instr::ldl, m.unit.slot());
@@ -165,6 +167,7 @@ sim::Task run_level(occam::Process& p, Master<F>& m, const std::vector<std::size
   const std::size_t workers = m.busy.size();
   std::size_t next = 0;
   while (next < units.size() || m.outstanding > 0) {
+    const t800::CodeOnce body(m.ws, "farm master level loop");
     std::size_t worker = workers;
     if (next < units.size()) {
       bool ready = true;
@@ -220,6 +223,7 @@ sim::Task farm_worker(occam::Process& p, FarmSetup setup, FarmChannel& work, Far
   auto c = setup.controller->create<F>(p, setup.memory, *setup.values);
   FarmPacket header{}, values{};
   for (;;) {
+    const t800::CodeOnce body(c->workspace(), "farm worker loop");
     co_await work.in(p, header, kFarmHeaderBytes);
     Header h = unpack(header);
     if (h.op == kStop) {
@@ -238,7 +242,10 @@ sim::Task farm_worker(occam::Process& p, FarmSetup setup, FarmChannel& work, Far
     c->workspace().op(Instr::ldc, 0);
     c->workspace().op(Instr::diff);
     c->workspace().op(Instr::cj_not_taken);
-    c->evaluate(static_cast<std::size_t>(h.op));
+    {
+      const t800::CodeOnce operation(c->workspace(), setup.shape->operations.at(static_cast<std::size_t>(h.op)).name);
+      c->evaluate(static_cast<std::size_t>(h.op));
+    }
     for (std::size_t i = 0; i < s.writes.size(); ++i) {
       const F v = c->value(s.writes[i]);
       std::memcpy(values.data() + i * sizeof(F), &v, sizeof(F));
@@ -259,6 +266,7 @@ sim::Task farm_distributor(occam::Process& p, t800::MemoryConfig memory, FarmNod
   FarmPacket header{}, values{};
   std::size_t stops = 0;
   while (stops < node.subtree_workers) {
+    const t800::CodeOnce body(ws, "farm distributor loop");
     co_await node.from_parent->in(p, header, kFarmHeaderBytes);
     const Header h = unpack(header);
     const std::uint32_t bytes = static_cast<std::uint32_t>(h.count) * node.value_bytes;
@@ -292,6 +300,7 @@ sim::Task farm_collector(occam::Process& p, t800::MemoryConfig memory, FarmNode 
   FarmPacket header{}, values{};
   std::size_t stops = 0;
   while (stops < node.subtree_workers) {
+    const t800::CodeOnce body(ws, "farm collector loop");
     int chosen = -1;
     co_await alt.select(p, chosen);
     FarmChannel& from = chosen == 0 ? *node.from_worker : *node.up[static_cast<std::size_t>(chosen - 1)];

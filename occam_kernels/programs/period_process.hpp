@@ -35,6 +35,7 @@ sim::Task period_process(occam::Process& p, MappingSetup s, program::ControllerI
   co_await occam::Timer::read(p, next);  // tim ? next
   Values<F> sample{}, out{};
   for (std::uint64_t k = 0; k < s.periods; ++k) {
+    const t800::CodeOnce body(c.workspace(), "period loop");  // the memory map counts one period's code
     loop.charge_next();  // next := next PLUS period; tim ? AFTER next
     next += timer.ticks;
     co_await occam::Timer::wait_after(p, next);

@@ -128,6 +128,7 @@ sim::Task stage_process(occam::Process& p, Stage s, ValueChannel<F>* input, Valu
   Values<F> message{};
   const std::vector<std::string> marks = mark_labels(s.level + 1);  // up to this stage's level
   for (std::uint64_t k = 0; k < s.periods; ++k) {
+    const t800::CodeOnce body(c->workspace(), "period loop");  // the memory map counts one period's code
     sim::Time started;
     if (s.first) {
       next += timer.ticks;

@@ -509,3 +509,47 @@ TEST_CASE("the paper column is shown only for a run set up as the paper measured
   CHECK_FALSE(has_paper_column({"run", std::string(T800EMU_TOPOLOGY_DIR) + "/farm3.top"}));
   CHECK_FALSE(has_paper_column({"run", std::string(T800EMU_TOPOLOGY_DIR) + "/pipeline4.top"}));
 }
+
+// The memory map of the case study (docs/cost-model.md, "The memory map"), its workspace summed by
+// hand: the controller's 32 REAL32 variables (kernels.md), the period loop's next, k, n (3), the
+// temporary that holds q1 + q2 for COS (1), COS's frame at the deepest (RWork, XWork, G, N, Odd,
+// the saved Iptr, the parameter X: 7), and the scheduler's 5 words below Wptr: 48 words, 192
+// bytes. With the code in external memory the on-chip part is 0x70 reserved + 192 = 304 bytes.
+TEST_CASE("the report gives each processor's memory map; the case study's workspace is 192 bytes", "[cli][memory]") {
+  const TempDir dir;
+  const Result r = run({"run", kSingleTop, "--periods", "2", "--format", "json"});
+  const json j = parse_report(r);
+  REQUIRE(j["processors"].size() == 1);
+  const json& cpu = j["processors"][0];
+  CHECK(cpu["workspace_bytes"] == 192);
+  CHECK(cpu["onchip_capacity"] == 4096);
+  CHECK(cpu["onchip_bytes"].get<std::uint64_t>() == 0x70 + 192 + cpu["code_bytes"].get<std::uint64_t>());
+  const json split = parse_report(
+      run({"run", single_with_node(dir, "NODE cpu : T800 SPEED 20 MEMORY onchip CODE external").string(), "--periods", "2",
+           "--format", "json"}));
+  CHECK(split["processors"][0]["memory"] == "workspace on-chip, code in external memory, 0 wait states");
+  CHECK(split["processors"][0]["onchip_bytes"] == 0x70 + 192);
+  CHECK(split["processors"][0]["code_bytes"] == cpu["code_bytes"]);
+}
+
+TEST_CASE("a processor whose on-chip memory map exceeds 4 KB is warned about at its NODE line", "[cli][memory]") {
+  const TempDir dir;
+  // 1000 words of workspace cannot be asked for directly; the PUMA 560's Newton-Euler kernel on one
+  // CPU runs more than 4 KB of code (its per-link code is written out for each link).
+  const std::string top = std::string(T800EMU_TOPOLOGY_DIR) + "/puma560-single.top";
+  const Result r = run({"run", top, "--periods", "2"});
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Matchers::Contains("warning: " + top + ":4:6: node cpu: MEMORY onchip needs"));
+  CHECK_THAT(r.out, Catch::Matchers::Contains("more than its 4096 (CODE external puts the code in external memory)"));
+  // with the code outside, the workspace alone fits: no warning
+  const std::string text = read_file(fs::path(top));
+  const auto at = text.find("MEMORY onchip");
+  REQUIRE(at != std::string::npos);
+  std::string split = text;
+  split.replace(at, 13, "MEMORY onchip CODE external");
+  const fs::path copy = dir.path / "puma-split.top";
+  { std::ofstream(copy) << split; }
+  const Result s = run({"run", copy.string(), "--periods", "2"});
+  CHECK(s.code == 0);
+  CHECK_THAT(s.out, !Catch::Matchers::Contains("MEMORY onchip needs"));
+}

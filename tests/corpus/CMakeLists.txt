@@ -65,7 +65,7 @@ corpus_file(duplicate_node.top 2 6 "node cpu is already declared at line 1")
 corpus_file(bad_processor_speed.top 1 23
             "processor speed 21 MHz is not supported \\(expected 17.5, 20, 22.5, 25, 30 or 35\\)")
 corpus_file(bad_processor_type.top 1 12 "unknown processor type 'T900' \\(expected T800 or T805\\)")
-corpus_file(wait_with_onchip.top 1 31 "WAIT needs MEMORY external \\(on-chip memory has no wait states\\)")
+corpus_file(wait_with_onchip.top 1 31 "WAIT needs MEMORY external or CODE external \\(on-chip memory has no wait states\\)")
 corpus_file(unknown_node.top 3 21 "unknown node cpo")
 corpus_file(processor_without_process.top 2 6 "processor idle has no process placed")
 

@@ -428,14 +428,14 @@ const std::vector<Case>& external_table() {
        // data words: fpldnlsn, fpldnlmulsn, fpldnladdsn, fpstnlsn = 4
        3 * cy::ldlp + cy::fpldnlsn + cy::fpldnlmulsn + cy::fpldnladdsn + kStoreSn +
            (4 + 3) * kExternalExtra2WaitStates,
-       MemoryConfig{true, 2}},
+       MemoryConfig::external(2)},
       {"external, 2 wait states: a := b + 2.5 (the constant's pfix is a code byte)",
        [](Workspace& ws) { Real32 a(ws), b(ws, 2); a = b + Const<float>{2.5f}; },
        // code bytes ldlp 1 + fpldnlsn 2 + pfix;ldc 2 + ldpi 2 + fpldnladdsn 2 + ldlp 1 +
        // fpstnlsn 2 + fpchkerr 2 = 14 -> 3 fetches; data words: fpldnlsn, fpldnladdsn, fpstnlsn = 3
        cy::ldlp + cy::fpldnlsn + cy::ldc_table + cy::ldpi + cy::fpldnladdsn + kStoreSn +
            (3 + 3) * kExternalExtra2WaitStates,
-       MemoryConfig{true, 2}},
+       MemoryConfig::external(2)},
       {"external, 2 wait states: two statements carry the partial fetch",
        [](Workspace& ws) {
          Real32 a(ws), b(ws, 2), c(ws, 3);
@@ -446,7 +446,7 @@ const std::vector<Case>& external_table() {
        // fpchkerr 2 = 11 bytes, 3 data words; two statements: 22 bytes -> 5 fetches (not 2 x 2)
        2 * (2 * cy::ldlp + cy::fpldnlsn + cy::fpldnladdsn + kStoreSn) +
            (2 * 3 + 5) * kExternalExtra2WaitStates,
-       MemoryConfig{true, 2}},
+       MemoryConfig::external(2)},
       {"external, 2 wait states: a := b word copy at slots 16, 17",
        [](Workspace& ws) {
          ws.allocate(16);
@@ -455,13 +455,18 @@ const std::vector<Case>& external_table() {
        },
        // pfix 1; ldl 1 (b=17); pfix 1; stl 0 (a=16): 4 code bytes -> 1 fetch; data words 2
        cy::ldl + cy::stl + 2 * kPrefix + (2 + 1) * kExternalExtra2WaitStates,
-       MemoryConfig{true, 2}},
+       MemoryConfig::external(2)},
       {"external, no wait states: REAL64 a := b - c",
        [](Workspace& ws) { Real64 a(ws), b(ws, 2), c(ws, 3); a = b - c; },
        // code bytes ldlp 1 + fpldnldb 2 + ldlp 1 + fpldnldb 2 + fpsub 2 + ldlp 1 + fpstnldb 2 +
        // fpchkerr 2 = 13 -> 3 fetches; data words 2 + 2 + 2 = 6
        2 * cy::ldlp + 2 * cy::fpldnldb + cy::fpsub + kStoreDb + (6 + 3) * kExternalExtra0WaitStates,
-       MemoryConfig{true, 0}},
+       MemoryConfig::external(0)},
+      {"code external, workspace on-chip, 2 wait states: a := (b * c) + d",
+       [](Workspace& ws) { Real32 a(ws), b(ws, 2), c(ws, 3), d(ws, 4); a = b * c + d; },
+       // the same 14 code bytes as the first case -> 3 word fetches; the 4 data words are on-chip
+       3 * cy::ldlp + cy::fpldnlsn + cy::fpldnlmulsn + cy::fpldnladdsn + kStoreSn + 3 * kExternalExtra2WaitStates,
+       MemoryConfig::code_external(2)},
   };
   return table;
 }
@@ -643,8 +648,8 @@ TEST_CASE("charging a sequence at once equals charging its instructions one by o
                                    {Instr::ldpi, 0},        {Instr::fpldnladdsn, 0}, {Instr::ldlp, 3},
                                    {Instr::fpstnlsn, 0},    {Instr::fpchkerr, 0},  {Instr::ldc, -300},
                                    {Instr::stl, 260},       {Instr::fpldnldb, 0},  {Instr::j, 0}};
-  for (const MemoryConfig memory : {MemoryConfig{}, MemoryConfig{true, 0}, MemoryConfig{true, 3}}) {
-    INFO("external " << memory.external << ", wait states " << memory.wait_states);
+  for (const MemoryConfig memory : {MemoryConfig{}, MemoryConfig::external(0), MemoryConfig::external(3), MemoryConfig::code_external(2)}) {
+    INFO("external " << memory.any_external() << ", code external " << (memory.code == t800::MemoryPlace::external) << ", wait states " << memory.wait_states);
     Machine one_by_one, at_once;
     Workspace a(one_by_one.p, memory, {}), b(at_once.p, memory, {});
     t800::Cost sequence{};

@@ -148,6 +148,23 @@ TEST_CASE("processor attributes come in any order", "[topology]") {
   CHECK(t.program == "p.v2");
 }
 
+TEST_CASE("CODE places the code apart from the workspace; without it the code goes with MEMORY", "[topology]") {
+  const Topology t = parse_topology("NODE a : MEMORY onchip CODE external WAIT 2\n"
+                                    "NODE b : MEMORY external\n"
+                                    "NODE c : CODE onchip MEMORY external WAIT 0\n"
+                                    "NODE d : T800\n"
+                                    "PROGRAM p\nPLACE w ON a\nPLACE x ON b\nPLACE y ON c\nPLACE z ON d\n",
+                                    "d.top");
+  REQUIRE(t.nodes.size() == 4);
+  CHECK(t.nodes[0].memory == MemoryKind::onchip);
+  CHECK(t.nodes[0].code == MemoryKind::external);
+  CHECK(t.nodes[0].wait_states == 2);
+  CHECK(t.nodes[1].code == MemoryKind::external);
+  CHECK(t.nodes[2].memory == MemoryKind::external);
+  CHECK(t.nodes[2].code == MemoryKind::onchip);
+  CHECK(t.nodes[3].code == MemoryKind::onchip);
+}
+
 TEST_CASE("expressions use normal precedence, occam remainder and #hex", "[topology]") {
   const Topology t = parse_topology(with_base("VAL n IS 3 :\n"
                                               "PLACE e[2 + 3 * 4] ON a\n"
@@ -314,14 +331,17 @@ TEST_CASE("error: bad processor attributes", "[topology][error]") {
         "farm.top:1:17: error: expected onchip or external after MEMORY, found 'dram'");
   CHECK(error_of("NODE a : T800 TO\n") ==
         "farm.top:1:15: error: unexpected keyword TO in the processor attributes "
-        "(expected T800, T805, SPEED, MEMORY or WAIT)");
+        "(expected T800, T805, SPEED, MEMORY, CODE or WAIT)");
+  CHECK(error_of("NODE a : CODE dram\n") == "farm.top:1:15: error: expected onchip or external after CODE, found 'dram'");
+  CHECK(error_of("NODE a : CODE external CODE onchip\n") == "farm.top:1:24: error: CODE is given twice");
 }
 
 TEST_CASE("error: WAIT without external memory, or out of range", "[topology][error]") {
   CHECK(error_of("NODE a : T800 WAIT 2\n") ==
-        "farm.top:1:15: error: WAIT needs MEMORY external (on-chip memory has no wait states)");
+        "farm.top:1:15: error: WAIT needs MEMORY external or CODE external (on-chip memory has no wait states)");
   CHECK(error_of("NODE a : WAIT 0 MEMORY onchip\n") ==
-        "farm.top:1:10: error: WAIT needs MEMORY external (on-chip memory has no wait states)");
+        "farm.top:1:10: error: WAIT needs MEMORY external or CODE external (on-chip memory has no wait states)");
+  CHECK(error_of("NODE a : MEMORY external CODE onchip WAIT 1 CODE onchip\n") == "farm.top:1:45: error: CODE is given twice");
   CHECK(error_of("NODE a : MEMORY external WAIT 16\n") ==
         "farm.top:1:31: error: WAIT 16 is out of range (expected 0..15)");
 }

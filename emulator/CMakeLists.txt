@@ -1,5 +1,6 @@
 # Layers, each a target; dependencies point down (docs/architecture.md).
 add_subdirectory(sim)
+add_subdirectory(host)
 add_subdirectory(occam)
 add_subdirectory(t800)
 add_subdirectory(link)

@@ -13,3 +13,8 @@ target_link_options(topology_fuzz PRIVATE -fsanitize=fuzzer)
 add_executable(run_fuzz run_fuzz.cpp)
 target_link_libraries(run_fuzz PRIVATE t800emu_app)
 target_link_options(run_fuzz PRIVATE -fsanitize=fuzzer)
+
+# the host link's frame decoder (docs/host-protocol.md)
+add_executable(host_frame_fuzz host_frame_fuzz.cpp)
+target_link_libraries(host_frame_fuzz PRIVATE t800emu_host)
+target_link_options(host_frame_fuzz PRIVATE -fsanitize=fuzzer)

@@ -49,6 +49,11 @@ const ParamSpec* Topology::find_param(std::string_view name) const {
   return it == params.end() ? nullptr : &*it;
 }
 
+const ConnectSpec* Topology::host_link(std::string_view node) const {
+  const auto it = std::find_if(connects.begin(), connects.end(), [&](const ConnectSpec& c) { return c.to.node == kHostNode && c.from.node == node; });
+  return it == connects.end() ? nullptr : &*it;
+}
+
 namespace {
 
 namespace limits = topology_limits;
@@ -63,9 +68,9 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_hex_digit(char c) { return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
 bool is_name_char(char c) { return is_letter(c) || is_digit(c) || c == '.' || c == '_'; }
 
-constexpr std::array<std::string_view, 15> keywords = {
+constexpr std::array<std::string_view, 16> keywords = {
     "VAL", "IS", "NODE", "CONNECT", "TO", "SPEED", "MEMORY", "WAIT",
-    "PAR", "FOR", "PROGRAM", "PLACE", "ON", "PRIORITY", "PARAM"};
+    "PAR", "FOR", "PROGRAM", "PLACE", "ON", "PRIORITY", "PARAM", "HOST"};
 constexpr std::array<std::string_view, 7> statement_keywords = {
     "VAL", "NODE", "CONNECT", "PAR", "PROGRAM", "PLACE", "PARAM"};
 // The T800 facts the format accepts come from the one table the clock and links read too.
@@ -307,6 +312,7 @@ struct NodeStmt {
 struct ConnectStmt {
   LinkRef from, to;
   std::optional<Expr> speed;
+  int host_column = 0;  // of HOST, when one end is the host's link adapter (`to` is then unused)
 };
 
 struct Statement;
@@ -585,11 +591,22 @@ class StatementParser {
     return end;
   }
 
+  // CONNECT a[link][i] TO b[link][j], or, as the INMOS configurer writes the host's link
+  // adapter, CONNECT a[link][i] TO HOST (either way round).
   ConnectStmt parse_connect() {
     ConnectStmt connect;
-    connect.from = parse_link_end();
+    const bool host_first = at_word("HOST");
+    if (host_first) connect.host_column = next().column;
+    else connect.from = parse_link_end();
     expect_keyword("TO", "between the two link ends");
-    connect.to = parse_link_end();
+    if (at_word("HOST")) {
+      if (host_first) fail(peek(), "HOST is connected to HOST; one end must be a processor's link");
+      connect.host_column = next().column;
+    } else if (host_first) {
+      connect.from = parse_link_end();
+    } else {
+      connect.to = parse_link_end();
+    }
     if (at_word("SPEED")) {
       next();
       connect.speed = parse_expr();
@@ -945,7 +962,7 @@ class Expander {
 
   void execute(const Statement& s, const ConnectStmt& connect) {
     const End from = resolve(connect.from, s.line);
-    const End to = resolve(connect.to, s.line);
+    const End to = connect.host_column != 0 ? from : resolve(connect.to, s.line);
     std::int64_t speed = t800::facts::default_link_mbit_per_s;
     if (connect.speed) {
       speed = eval(*connect.speed, s.line);
@@ -956,6 +973,12 @@ class Expander {
       }
     }
     check_free(from, connect.from, s.line);
+    if (connect.host_column != 0) {
+      link_used_at_[from.node][static_cast<std::size_t>(from.link)] = s.line;
+      topology_.connects.push_back(ConnectSpec{LinkEnd{topology_.nodes[from.node].name, from.link}, LinkEnd{std::string(kHostNode), 0},
+                                               static_cast<int>(speed), at(s.line, s.column)});
+      return;
+    }
     if (from.node == to.node && from.link == to.link) {
       fail(s.line, connect.to.node.column,
            fmt::format("link {} of {} is connected to itself", to.link, topology_.nodes[to.node].name));

@@ -34,8 +34,13 @@ struct LinkEnd {
   int link = 0;      // 0..3
 };
 
+// The node name a link to the host's link adapter (`CONNECT p[link][0] TO HOST`) has at its
+// far end, link 0: the adapter (an IMS C011/C012, or a B008 board's) has one link. HOST is a
+// keyword, so no NODE can take the name.
+inline constexpr std::string_view kHostNode = "HOST";
+
 struct ConnectSpec {
-  LinkEnd from, to;
+  LinkEnd from, to;  // to.node is kHostNode for a link to the host
   int mbit_per_s = 10;  // 5, 10 or 20
   SourceLocation where;  // the CONNECT keyword
 };
@@ -66,6 +71,8 @@ struct Topology {
   // Linear searches: networks are small and these are for look-ups, not inner loops.
   const NodeSpec* find_node(std::string_view name) const;
   const ParamSpec* find_param(std::string_view name) const;
+  // The link from `node` to the host's link adapter, or null if that node has none.
+  const ConnectSpec* host_link(std::string_view node) const;
 };
 
 // what() is the full "file:line:col: error: ..." message.

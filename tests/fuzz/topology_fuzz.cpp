@@ -18,7 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (topology.find_node(place.node) == nullptr) __builtin_trap();
     }
     for (const auto& connect : topology.connects) {
-      if (topology.find_node(connect.from.node) == nullptr || topology.find_node(connect.to.node) == nullptr) {
+      const bool to_host = connect.to.node == t800emu::net::kHostNode;
+      if (topology.find_node(connect.from.node) == nullptr || (!to_host && topology.find_node(connect.to.node) == nullptr)) {
         __builtin_trap();
       }
       if (connect.from.link < 0 || connect.from.link > 3 || connect.to.link < 0 || connect.to.link > 3) {

@@ -3,7 +3,7 @@
 # classic deadlocks are reported, and `t800emu compare` works from the command line.
 add_executable(networks_tests mapping_tests.cpp farm_tests.cpp deadlock_tests.cpp compare_tests.cpp graph_tests.cpp
                               error_kind_tests.cpp probe_tests.cpp switch_differential_tests.cpp trace_tests.cpp
-                              report_text_tests.cpp pipeline_stage_tests.cpp)
+                              report_text_tests.cpp pipeline_stage_tests.cpp host_link_tests.cpp)
 target_link_libraries(networks_tests PRIVATE t800emu_app catch_main)
 target_compile_definitions(networks_tests PRIVATE T800EMU_TOPOLOGY_DIR="${PROJECT_SOURCE_DIR}/topologies"
                                                   T800EMU_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad")

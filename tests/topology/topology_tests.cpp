@@ -602,3 +602,28 @@ TEST_CASE("error: file cannot be opened or read", "[topology][error]") {
     CHECK(std::string(e.what()) == dir + ": error: cannot read file: Is a directory");
   }
 }
+
+TEST_CASE("a link to the host's link adapter: CONNECT p[link][n] TO HOST, either way round", "[topology][host]") {
+  const Topology t = parse_topology(with_base("CONNECT a[link][0] TO HOST SPEED 20\nCONNECT HOST TO b[link][3]\n"), "h.top");
+  REQUIRE(t.connects.size() == 2);
+  CHECK(t.connects[0].from.node == "a");
+  CHECK(t.connects[0].from.link == 0);
+  CHECK(t.connects[0].to.node == "HOST");
+  CHECK(t.connects[0].to.link == 0);
+  CHECK(t.connects[0].mbit_per_s == 20);
+  CHECK(t.connects[1].from.node == "b");
+  CHECK(t.connects[1].from.link == 3);
+  CHECK(t.connects[1].mbit_per_s == 10);  // the default, as for any link
+  REQUIRE(t.host_link("b") != nullptr);
+  CHECK(t.host_link("b")->where.line == 7);
+  CHECK(t.host_link("c") == nullptr);
+}
+
+TEST_CASE("error: HOST misused", "[topology][host][error]") {
+  CHECK(error_of(with_base("CONNECT HOST TO HOST\n")) == "farm.top:6:17: error: HOST is connected to HOST; one end must be a processor's link");
+  CHECK(error_of(with_base("CONNECT a[link][0] TO HOST\nCONNECT HOST TO a[link][0]\n")) ==
+        "farm.top:7:17: error: link 0 of a is already connected at line 6");
+  CHECK(error_of(with_base("CONNECT a[link][0] TO HOST SPEED 15\n")) ==
+        "farm.top:6:34: error: link speed 15 Mbit/s is not supported (expected 5, 10 or 20)");
+  CHECK_THAT(error_of("NODE HOST : T800\n"), Catch::Contains("1:6: error:") && Catch::Contains("keyword HOST"));
+}

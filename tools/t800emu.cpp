@@ -3,7 +3,9 @@
 // process failed, time bound reached), 2 usage or input error, 3 internal error (a bug).
 #include <charconv>
 #include <cmath>
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
@@ -41,6 +43,7 @@
 #include "tools/app/period_csv.hpp"
 #include "tools/app/pictures.hpp"
 #include "tools/app/progress.hpp"
+#include "tools/app/serve_command.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -65,6 +68,8 @@ const char* kUsage = R"(usage: t800emu [run] [TOPOLOGY] [options]
        t800emu costs [--format text|json]
        t800emu eval --robot R [--kernel K] --q Q1,Q2,.. --qd .. --qdd .. [--precision P] [--format text|json]
        t800emu costs --call NAME --arg X [--format text|json]
+       t800emu serve [TOPOLOGY] --listen [ADDRESS:]PORT [--pacing lockstep|realtime] [--clients N]
+       t800emu plant [TOPOLOGY] --connect ADDRESS:PORT
        t800emu --help | --version
 
 With no topology, runs the embedded default: the paper's case study (topologies/single.top),
@@ -82,6 +87,9 @@ the 2-DOF inverse-dynamics controller on one T800-20 with on-chip RAM, 1 ms peri
                  closed-form for the paper's arm)
   costs          print the T800 cost table (every cycle count and its source); with --call
                  and --arg, the cycles of one maths library call at one argument
+  serve          emulate the topology with its plant at the far end of the host link, a TCP
+                 connection (docs/real-time.md): one run per client, each report on stdout
+  plant          run the topology's robot simulator against a serving emulator
 
 Any parameter of the program or its controller (t800emu kernels lists them) can be set with
 --param NAME=VALUE, as a topology's PARAM line would; the command line wins.
@@ -321,6 +329,63 @@ std::string kernels_text(const session::Registry& registry, bool json) {
 
 }  // namespace
 
+// Ctrl-C while serving: the flag is looked at between periods and while waiting for a client.
+std::atomic<bool> g_stop{false};
+extern "C" void on_interrupt(int) { g_stop.store(true); }
+
+// `serve` and `plant`: the two ends of the host link (tools/app/serve_command.hpp).
+int host_command(const std::string& command, const po::variables_map& vm, const std::vector<std::string>& words,
+                 const session::Registry& registry, const std::vector<program::ParameterSetting>& settings, bool json) {
+  if (words.size() > 1) {
+    print_error(fmt::format("{} takes one topology file, got {}", command, words.size()));
+    return kUsageError;
+  }
+  for (const char* option : {"trace", "vcd", "svg", "html", "trace-periods", "csv", "brief", "output"}) {
+    if (vm.count(option)) {
+      print_error(fmt::format("--{} is not an option of {}", option, command));
+      return kUsageError;
+    }
+  }
+  const char* address_option = command == "serve" ? "listen" : "connect";
+  if (!vm.count(address_option)) {
+    print_error(fmt::format("{} needs --{} {}", command, address_option, command == "serve" ? "[ADDRESS:]PORT" : "ADDRESS:PORT"));
+    return kUsageError;
+  }
+  try {
+    net::Topology topology = words.empty() ? net::parse_topology(app::default_topology_text(), app::kDefaultTopologyName)
+                                           : net::load_topology(words[0]);
+    const session::Scenario scenario{std::move(topology), settings};
+    const host::Endpoint endpoint = host::Endpoint::parse(vm[address_option].as<std::string>());
+    if (command == "plant") return app::plant(registry, scenario, app::PlantOptions{endpoint});
+    app::ServeOptions options;
+    options.listen = endpoint;
+    options.json = json;
+    options.stop_on_fault = vm.count("stop-on-fault") > 0;
+    if (vm.count("pacing")) options.pacing = host::pacing_from(vm["pacing"].as<std::string>());
+    if (vm.count("clients")) {
+      const std::string text = vm["clients"].as<std::string>();
+      std::uint64_t n = 0;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+      if (text.empty() || ec != std::errc{} || end != text.data() + text.size() || n > 1'000'000'000) {
+        print_error(fmt::format("--clients '{}' is not a count (0 .. 1000000000; 0: until Ctrl-C)", text));
+        return kUsageError;
+      }
+      options.clients = n;
+    }
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+    std::signal(SIGPIPE, SIG_IGN);  // a plant that went away is an error on the socket, not the end of the server
+    return app::serve(registry, scenario, options, g_stop);
+  } catch (const net::TopologyError& e) {
+    if (e.where().file == kCommandLine) print_error(e.message());
+    else fmt::print(stderr, "{}\n", e.what());
+    return kUsageError;
+  } catch (const std::invalid_argument& e) {  // --listen, --connect, --pacing
+    print_error(e.what());
+    return kUsageError;
+  }
+}
+
 int main(int argc, char** argv) {
   po::options_description opts("Options");
   opts.add_options()
@@ -332,6 +397,11 @@ int main(int argc, char** argv) {
       ("parameters", po::value<std::string>(), "VAL (robot parameters are constants) or variables")
       ("param", po::value<std::vector<std::string>>(), "NAME=VALUE: set a program or controller parameter (repeatable)")
       ("format", po::value<std::string>()->default_value("text"), "text or json (graph: also dot)")
+      ("listen", po::value<std::string>(), "serve: [ADDRESS:]PORT to listen on (a port alone: 127.0.0.1; port 0: any free one, logged)")
+      ("connect", po::value<std::string>(), "plant: ADDRESS:PORT of the serving emulator")
+      ("pacing", po::value<std::string>(), "serve: lockstep (as fast as the plant answers, the default) or realtime (emulated time held to the host's clock)")
+      ("clients", po::value<std::string>(), "serve: runs to serve before exiting (default 1; 0: until Ctrl-C)")
+      ("stop-on-fault", "serve: exit 1 at the first run that fails, instead of serving the next client")
       ("output,o", po::value<std::string>(), "write the report to this file (whole or not at all)")
       ("max-time", po::value<std::string>(), "stop the emulation at this many emulated seconds")
       ("csv", po::value<std::string>(), "run: write one row a period to this CSV file (whole or not at all)")
@@ -377,11 +447,11 @@ int main(int argc, char** argv) {
   if (vm.count("words")) words = vm["words"].as<std::vector<std::string>>();
   std::string command = "run";
   if (!words.empty() && (words[0] == "run" || words[0] == "costs" || words[0] == "compare" || words[0] == "graph" ||
-                         words[0] == "kernels" || words[0] == "eval")) {
+                         words[0] == "kernels" || words[0] == "eval" || words[0] == "serve" || words[0] == "plant")) {
     command = words[0];
     words.erase(words.begin());
   } else if (words.size() > 1) {  // "t800emu FILE" runs FILE; two words start with a command
-    print_error(fmt::format("unknown command '{}' (expected run, compare, graph, kernels, costs or eval)", words[0]));
+    print_error(fmt::format("unknown command '{}' (expected run, compare, graph, kernels, costs, eval, serve or plant)", words[0]));
     return kUsageError;
   }
   const std::string format = vm["format"].as<std::string>();
@@ -394,6 +464,16 @@ int main(int argc, char** argv) {
       print_error(fmt::format("--{} is an option of costs, not of {}", option, command));
       return kUsageError;
     }
+  }
+  for (const char* option : {"listen", "pacing", "clients", "stop-on-fault"}) {
+    if (vm.count(option) && command != "serve") {
+      print_error(fmt::format("--{} is an option of serve, not of {}", option, command));
+      return kUsageError;
+    }
+  }
+  if (vm.count("connect") && command != "plant") {
+    print_error(fmt::format("--connect is an option of plant, not of {}", command));
+    return kUsageError;
   }
   for (const char* option : {"csv", "brief"}) {
     if (vm.count(option) && command != "run") {
@@ -524,6 +604,7 @@ int main(int argc, char** argv) {
         set(p.substr(0, eq), p.substr(eq + 1));
       }
     }
+    if (command == "serve" || command == "plant") return host_command(command, vm, words, registry, settings, format == "json");
     TraceRequest traces;
     if (vm.count("trace")) traces.json = vm["trace"].as<std::string>();
     if (vm.count("vcd")) traces.vcd = vm["vcd"].as<std::string>();

@@ -151,6 +151,20 @@ Frame decode_body(std::span<const std::uint8_t> frame) {
       r.end();
       return e;
     }
+    case FrameType::metric: {
+      Reader r(body, "metric");
+      Metric m;
+      m.key = r.text(r.get<std::uint8_t>("key length"), kMaxMetricTextBytes, "key");
+      if (m.key.empty() || !is_name(m.key)) throw ProtocolError(ErrorCode::malformed, "metric frame: the key is empty or has a character outside a-z 0-9 - . _");
+      m.label = r.text(r.get<std::uint8_t>("label length"), kMaxMetricTextBytes, "label");
+      m.unit = r.text(r.get<std::uint8_t>("unit length"), kMaxMetricTextBytes, "unit");
+      m.decimals = r.get<std::uint8_t>("decimals");
+      if (m.decimals > 12) throw ProtocolError(ErrorCode::malformed, fmt::format("metric frame: {} decimals (at most 12)", m.decimals));
+      m.value = r.get<double>("value");
+      if (!std::isfinite(m.value)) throw ProtocolError(ErrorCode::malformed, "metric frame: the value is not finite");
+      r.end();
+      return m;
+    }
     case FrameType::bye: {
       Reader r(body, "bye");
       Bye b;
@@ -216,6 +230,20 @@ std::vector<std::uint8_t> encode(const Frame& frame) {
           w.put(static_cast<std::uint16_t>(f.code));
           w.put(static_cast<std::uint16_t>(text.size()));
           w.bytes(text);
+        } else if constexpr (std::is_same_v<T, Metric>) {
+          for (const std::string* t : {&f.key, &f.label, &f.unit}) {
+            if (t->size() > kMaxMetricTextBytes) throw std::invalid_argument(fmt::format("metric text '{}' is too long to send", *t));
+          }
+          if (f.key.empty() || !is_name(f.key) || f.decimals > 12 || !std::isfinite(f.value)) {
+            throw std::invalid_argument(fmt::format("metric '{}' cannot be sent", f.key));
+          }
+          w.put(static_cast<std::uint8_t>(FrameType::metric));
+          for (const std::string* t : {&f.key, &f.label, &f.unit}) {
+            w.put(static_cast<std::uint8_t>(t->size()));
+            w.bytes(*t);
+          }
+          w.put(f.decimals);
+          w.put(f.value);
         } else {
           w.put(static_cast<std::uint8_t>(FrameType::bye));
           w.put(f.periods);

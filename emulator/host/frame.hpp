@@ -21,7 +21,7 @@ inline constexpr std::size_t kMaxValues = 64;             // per message: kernel
 inline constexpr std::size_t kMaxNameBytes = 32;          // robot name in the hello
 inline constexpr std::size_t kMaxErrorTextBytes = 512;
 
-enum class FrameType : std::uint8_t { hello = 1, request = 2, sample = 3, outputs = 4, error = 5, bye = 6 };
+enum class FrameType : std::uint8_t { hello = 1, request = 2, sample = 3, outputs = 4, error = 5, bye = 6, metric = 7 };
 
 enum class Role : std::uint8_t { emulator = 0, plant = 1 };
 
@@ -88,7 +88,18 @@ struct Bye {
   bool operator==(const Bye&) const = default;
 };
 
-using Frame = std::variant<Hello, Request, Sample, Outputs, Error, Bye>;
+// One figure of merit the plant measured over the run (tracking error, torque, ...), sent after
+// the emulator's bye and before the plant's, so the emulator's report holds what the robot saw
+// (program::Metric's fields).
+struct Metric {
+  std::string key, label, unit;
+  std::uint8_t decimals = 6;
+  double value = 0;
+  bool operator==(const Metric&) const = default;
+};
+inline constexpr std::size_t kMaxMetricTextBytes = 96;  // each of key, label and unit
+
+using Frame = std::variant<Hello, Request, Sample, Outputs, Error, Bye, Metric>;
 
 // A frame the peer sent that breaks the protocol: answered with an Error frame of this code,
 // then the connection is closed.

@@ -64,6 +64,7 @@ PlantRun run_plant(Connection& c, RobotSide& robot, std::chrono::milliseconds ti
       ++run.outputs;
     } else if (const auto* b = std::get_if<Bye>(&f)) {
       (void)b;
+      for (const Metric& m : robot.metrics()) c.send(m, timeout);
       c.send(Bye{run.periods}, timeout);
       c.close();
       run.completed = true;
@@ -72,7 +73,7 @@ PlantRun run_plant(Connection& c, RobotSide& robot, std::chrono::milliseconds ti
       c.close();
       throw PeerClosed(fmt::format("the emulator stopped the run ({}): {}", name_of(e->code), e->text));
     } else {
-      refuse(c, ErrorCode::out_of_order, "a second hello");
+      refuse(c, ErrorCode::out_of_order, "a hello or metric frame from the emulator during the run");
     }
   }
 }

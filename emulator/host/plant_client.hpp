@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "emulator/host/connection.hpp"
 #include "emulator/host/frame.hpp"
@@ -20,6 +21,7 @@ class RobotSide {
   virtual void advance_to(std::int64_t t_ps) = 0;     // integrate up to t with the torque held
   virtual void sample(std::span<double> values) = 0;  // the sensors now (hello().sample_values)
   virtual void apply(std::span<const double> outputs) = 0;  // from now on
+  virtual std::vector<Metric> metrics() const { return {}; }  // over the run, sent at its end
 };
 
 struct PlantRun {

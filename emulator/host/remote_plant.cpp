@@ -7,7 +7,7 @@ namespace t800emu::host {
 namespace {
 
 std::string_view frame_name(const Frame& f) {
-  static constexpr std::string_view names[] = {"hello", "request", "sample", "outputs", "error", "bye"};
+  static constexpr std::string_view names[] = {"hello", "request", "sample", "outputs", "error", "bye", "metric"};
   return names[f.index()];
 }
 
@@ -40,8 +40,7 @@ RemotePlant::RemotePlant(Connection connection, const Hello& run, Pacing pacing,
   if (const auto why = hello_mismatch(run_, plant); !why.empty()) refuse(ErrorCode::mismatch, why);
 }
 
-template <class F>
-F RemotePlant::expect(std::chrono::milliseconds timeout, const char* what) {
+Frame RemotePlant::expect_any(std::chrono::milliseconds timeout) {
   Frame f;
   try {
     f = connection_.receive(timeout);
@@ -53,6 +52,12 @@ F RemotePlant::expect(std::chrono::milliseconds timeout, const char* what) {
     connection_.close();
     throw PeerClosed(fmt::format("the plant reported an error ({}): {}", name_of(e->code), e->text));
   }
+  return f;
+}
+
+template <class F>
+F RemotePlant::expect(std::chrono::milliseconds timeout, const char* what) {
+  Frame f = expect_any(timeout);
   if (!std::holds_alternative<F>(f)) refuse(ErrorCode::out_of_order, fmt::format("a {} frame where the emulator waits for {}", frame_name(f), what));
   return std::get<F>(f);
 }
@@ -78,13 +83,22 @@ void RemotePlant::outputs(std::uint64_t k, std::int64_t t_ps, std::span<const do
   connection_.send(Outputs{k, t_ps, std::vector<double>(values.begin(), values.end())}, timeouts_.send);
 }
 
-void RemotePlant::finish(std::uint64_t periods) {
+std::vector<Metric> RemotePlant::finish(std::uint64_t periods) {
   connection_.send(Bye{periods}, timeouts_.send);
-  try {
-    (void)connection_.receive(timeouts_.send);  // the plant's bye; whatever it says, the run is over
-  } catch (const std::exception&) {
+  std::vector<Metric> metrics;
+  for (;;) {
+    Frame f = expect_any(timeouts_.sample);
+    if (auto* m = std::get_if<Metric>(&f)) {
+      if (metrics.size() >= kMaxMetrics) refuse(ErrorCode::out_of_order, fmt::format("more than {} metrics", kMaxMetrics));
+      metrics.push_back(std::move(*m));
+    } else if (std::holds_alternative<Bye>(f)) {
+      break;
+    } else {
+      refuse(ErrorCode::out_of_order, fmt::format("a {} frame after the emulator's bye (metrics, then bye, expected)", frame_name(f)));
+    }
   }
   connection_.close();
+  return metrics;
 }
 
 void RemotePlant::fail(ErrorCode code, const std::string& why) { connection_.refuse(ProtocolError(code, why)); }

@@ -32,14 +32,17 @@ class RemotePlant {
   std::vector<double> sample(std::uint64_t k, std::int64_t t_ps);
   // Period k's outputs, left the network at emulated instant t.
   void outputs(std::uint64_t k, std::int64_t t_ps, std::span<const double> values);
-  // The run's end (bye, then the plant's bye awaited briefly), or its failure (an error frame).
-  void finish(std::uint64_t periods);
+  // The run's end: bye, then the plant's metrics and its bye (at most kMaxMetrics); or its
+  // failure (an error frame).
+  static constexpr std::size_t kMaxMetrics = 256;
+  std::vector<Metric> finish(std::uint64_t periods);
   void fail(ErrorCode code, const std::string& why);
 
   const Pacer& pacer() const { return pacer_; }
   std::string peer() const { return connection_.peer(); }
 
  private:
+  Frame expect_any(std::chrono::milliseconds timeout);  // an error frame from the plant is thrown
   template <class F>
   F expect(std::chrono::milliseconds timeout, const char* what);
   [[noreturn]] void refuse(ErrorCode code, const std::string& why);

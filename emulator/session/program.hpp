@@ -23,6 +23,12 @@ class ProgramInstance {
   virtual ~ProgramInstance() = default;
 };
 
+// Where a controller mapping's plant comes from when it is not the controller's own: the robot
+// behind the host link (`t800emu serve`). Given the controller, its values, its shape and the
+// period asked; throws what the plant's connection throws.
+using PlantSource = std::function<std::unique_ptr<program::Plant>(const program::Controller&, const program::ParameterValues&,
+                                                                  const program::ControllerShape&, double period_s)>;
+
 struct ProgramContext {
   const net::Topology& topology;
   net::Network& network;
@@ -31,6 +37,7 @@ struct ProgramContext {
   const program::Controller* controller;       // the one PARAM controller names, if the program uses one
   std::uint64_t periods;                       // PARAM periods
   double period_s;                             // PARAM period.us, as asked (the program reports what it keeps)
+  const PlantSource* plant_source = nullptr;   // the scenario's, if it has one
 };
 
 struct ProgramSpec {

@@ -44,6 +44,9 @@ struct Scenario {
   bool queued_switches = false;
   // Given each period's row as it ends (`t800emu run --csv`); off when null. It only watches.
   program::PeriodObserver* period_observer = nullptr;
+  // The plant behind the controller, instead of the controller's own (`t800emu serve`: the
+  // robot at the far end of the host link); empty for the controller's own.
+  PlantSource plant_source = {};
 };
 
 // The emulated program failed: deadlock, a process threw, the time bound was reached.
@@ -73,6 +76,9 @@ class Session {
   // Runs to the end and reports; throws EmulationError for a deadlock, a failing process or the
   // time bound.
   report::RunSummary finish();
+  // The report of the periods completed so far, for a run stopped before its end (`serve` on
+  // Ctrl-C); the plant's own metrics, which it gives at the end, are not in it.
+  report::RunSummary summary_so_far() const;
 
   const program::ProgramRecord& record() const;
   net::Network& network();
@@ -87,6 +93,18 @@ class Session {
 
 // Session(registry, scenario).finish().
 report::RunSummary run(const Registry& registry, const Scenario& scenario);
+
+// The controller a scenario's program runs, resolved as a run resolves it: what the far end of
+// the host link needs to build the same plant (`t800emu plant --connect`). Throws
+// net::TopologyError as a run would, and for a program that runs no controller.
+struct ControllerSetup {
+  const program::Controller* controller = nullptr;
+  program::ParameterValues values;
+  program::ControllerShape shape;
+  double period_s = 0;
+  std::uint64_t periods = 0;
+};
+ControllerSetup controller_setup(const Registry& registry, const Scenario& scenario);
 
 // The precedence graph of the controller a scenario's program runs, with each operation's
 // cycles on the first processor the topology declares (its speed grade and memory).

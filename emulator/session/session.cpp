@@ -207,7 +207,8 @@ struct Session::State {
     if (sc.queued_switches) {
       for (const auto& cpu : network.processors()) cpu->set_direct_switches(false);
     }
-    const ProgramContext context{scenario.topology, network, s.values, record, s.controller, s.periods, s.period_s};
+    const ProgramContext context{scenario.topology, network, s.values, record, s.controller, s.periods, s.period_s,
+                                 scenario.plant_source ? &scenario.plant_source : nullptr};
     instance = s.program->build(context);
     if (sc.detailed_links) {
       for (const auto& conn : network.connections()) conn.link->set_detailed(true);
@@ -262,7 +263,19 @@ report::RunSummary Session::finish() {
   return summarise(state_->scenario.topology, state_->s, network, state_->record);
 }
 
+report::RunSummary Session::summary_so_far() const { return summarise(state_->scenario.topology, state_->s, state_->network, state_->record); }
+
 report::RunSummary run(const Registry& registry, const Scenario& scenario) { return Session(registry, scenario).finish(); }
+
+ControllerSetup controller_setup(const Registry& registry, const Scenario& scenario) {
+  Resolved s = resolve(registry, scenario);
+  if (s.controller == nullptr) {
+    throw TopologyError(scenario.topology.program_where, fmt::format("program {} runs no registered controller: it has no plant", s.program->name));
+  }
+  ControllerSetup out{s.controller, std::move(s.values), {}, s.period_s, s.periods};
+  out.shape = s.controller->shape(out.values);
+  return out;
+}
 
 GraphResult graph(const Registry& registry, const Scenario& scenario) {
   const Resolved s = resolve(registry, scenario);

@@ -439,6 +439,7 @@ class FarmProgram final : public session::ProgramInstance {
         ++nodes_[static_cast<std::size_t>(at)].subtree_workers;
       }
     }
+    side_.join_host(ctx, master->node, master->node);
     t800::Processor& master_cpu = *network.processor(master->node);
     const FarmSetup setup{ctx.controller, &ctx.parameters, &shape_, &levels_, master_cpu.memory(), ctx.periods, ctx.period_s};
     occam::Process& m = master_cpu.create("master", priority_of(master->priority));

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "emulator/program/precedence_graph.hpp"
@@ -203,7 +205,8 @@ sim::Task actuator_process(occam::Process& p, PlantSide<F>* side, program::Progr
 
 template <class F>
 PlantSide<F>::PlantSide(const session::ProgramContext& ctx, const program::ControllerShape& shape)
-    : plant(ctx.controller->plant(ctx.parameters, ctx.period_s)),
+    : plant(ctx.plant_source != nullptr ? (*ctx.plant_source)(*ctx.controller, ctx.parameters, shape, ctx.period_s)
+                                        : ctx.controller->plant(ctx.parameters, ctx.period_s)),
       sensors("sensors", message_bytes(shape.sample.size(), sizeof(F), ctx.topology.program_where)),
       actuators("actuators", message_bytes(shape.outputs.size(), sizeof(F), ctx.topology.program_where)) {}
 
@@ -228,6 +231,29 @@ void PlantSide<F>::start(const session::ProgramContext& ctx, const program::Cont
   env.start(server, sensor_process<F>(server, this));
   occam::Process& receiver = env.create("actuators", occam::Priority::high);
   env.start(receiver, actuator_process<F>(receiver, this, ctx.record));
+}
+
+// With a link to the host's adapter (CONNECT p[link][n] TO HOST), the samples come in over the
+// reading node's and the torques go out over the writing node's: costed link bytes, so the I/O
+// shows in the latency. Without one, the zero-cost channels of the environment.
+template <class F>
+void PlantSide<F>::join_host(const session::ProgramContext& ctx, const std::string& reader_node, const std::string& writer_node) {
+  const auto& t = ctx.topology;
+  const bool any = std::any_of(t.connects.begin(), t.connects.end(), [](const net::ConnectSpec& c) { return c.to.node == net::kHostNode; });
+  if (!any) return;
+  const auto need = [&](const std::string& node, const char* what) {
+    if (t.host_link(node) == nullptr) {
+      throw net::TopologyError(t.find_node(node)->where, fmt::format("the {} travel over the host link, and node {} has none (CONNECT {}[link][n] TO HOST)", what, node, node));
+    }
+  };
+  need(reader_node, "samples");
+  need(writer_node, "torques");
+  if (!ctx.network.join(sensors, std::string(net::kHostNode), reader_node)) {
+    throw net::TopologyError(t.host_link(reader_node)->where, fmt::format("the samples cannot take the host link of {}: its direction to {} is in use", reader_node, reader_node));
+  }
+  if (!ctx.network.join(actuators, writer_node, std::string(net::kHostNode))) {
+    throw net::TopologyError(t.host_link(writer_node)->where, fmt::format("the torques cannot take the host link of {}: its direction to the host is in use", writer_node));
+  }
 }
 
 template struct PlantSide<float>;

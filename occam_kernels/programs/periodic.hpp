@@ -114,6 +114,10 @@ struct PlantSide {
   PlantSide(const session::ProgramContext& ctx, const program::ControllerShape& shape);
   // reader: the priority of the process that reads the sensors (its timer keeps the period).
   void start(const session::ProgramContext& ctx, const program::ControllerShape& shape, occam::Priority reader);
+  // Before any process starts: with a link to the host's adapter (CONNECT p[link][n] TO HOST),
+  // the sensors travel over reader_node's and the actuators over writer_node's, else they stay
+  // the environment's zero-cost channels. Throws net::TopologyError if a node has none.
+  void join_host(const session::ProgramContext& ctx, const std::string& reader_node, const std::string& writer_node);
 
   // The state the emulated-timing processes share.
   struct Register {

@@ -227,6 +227,7 @@ class PipelineProgram final : public session::ProgramInstance {
                                                                    h + 1, places[h]->node, places[h + 1]->node));
       }
     }
+    side_.join_host(ctx, places.front()->node, places.back()->node);
     for (std::size_t k = 0; k < n; ++k) {
       const net::PlaceSpec& place = *places[k];
       t800::Processor& cpu = *ctx.network.processor(place.node);

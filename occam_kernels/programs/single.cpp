@@ -49,6 +49,7 @@ class SingleProgram final : public session::ProgramInstance {
     t800::Processor& cpu = *ctx.network.processor(place->node);
     describe_record(shape_, levels_.size(), ctx.record,
                     cpu.clock().half_multiple() == t800::Clock::mhz20().half_multiple() && !cpu.memory().external);
+    side_.join_host(ctx, place->node, place->node);
     occam::Process& controller = cpu.create("controller", priority_of(place->priority));
     const Setup s{ctx.controller, &ctx.parameters, &shape_, &levels_, cpu.memory(), ctx.periods, ctx.period_s};
     cpu.start(controller, controller_process<F>(controller, s, side_.sensors, side_.actuators, ctx.record));

@@ -24,6 +24,7 @@ std::vector<std::uint8_t> conversation() {
   for (std::uint64_t k = 0; k < 3; ++k) add(Sample{k, {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}});
   add(Outputs{0, 140'450'000, {1.0, -2.0}});
   add(Error{ErrorCode::timeout, "slow"});
+  add(Metric{"rms.q1", "RMS error, joint 1", "rad", 6, 0.01});
   add(Bye{3});
   return out;
 }

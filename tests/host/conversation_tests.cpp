@@ -36,6 +36,7 @@ struct Integrator final : RobotSide {
   }
   void sample(std::span<double> v) override { v[0] = x; }
   void apply(std::span<const double> out) override { u = out[0]; }
+  std::vector<Metric> metrics() const override { return {Metric{"x.final", "x at the end", "m", 3, x}}; }
 };
 
 // The robot's side in a thread, its outcome kept for the test to check after join.
@@ -81,7 +82,11 @@ TEST_CASE("a run across loopback: each torque holds from the instant it left the
     const double u = kk + 1;
     remote.outputs(k, static_cast<std::int64_t>(k) * kMs + 3 * kMs / 10, std::span<const double>(&u, 1));
   }
-  remote.finish(10);
+  const auto metrics = remote.finish(10);
+  REQUIRE(metrics.size() == 1);
+  CHECK(metrics[0].key == "x.final");
+  // x when the last outputs arrived, at 9.3 ms: x(9) + 0.3 u_8 = 36 + 6.3 + 0.3 x 9 = 45.
+  CHECK(metrics[0].value == Approx(45.0).margin(1e-12));
   plant.thread.join();
   CHECK(plant.failure.empty());
   CHECK(plant.run.completed);

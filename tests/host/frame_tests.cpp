@@ -112,6 +112,24 @@ TEST_CASE("an error frame carries its code and text; a long text is cut, never r
   CHECK(encode(Bye{1000}) == framed(b));
 }
 
+TEST_CASE("a metric (type 7) is its key, label and unit as counted text, decimals and the value") {
+  Bytes m{7};
+  for (std::string t : {"rms", "RMS error", "rad"}) {
+    m.push_back(static_cast<std::uint8_t>(t.size()));
+    for (char c : t) m.push_back(static_cast<std::uint8_t>(c));
+  }
+  m.push_back(6);
+  f64(m, 0.125);
+  const Metric metric{"rms", "RMS error", "rad", 6, 0.125};
+  CHECK(encode(metric) == framed(m));
+  CHECK(std::get<Metric>(decode_one(framed(m))) == metric);
+  CHECK_THROWS_AS(encode(Metric{"", "x", "", 6, 1.0}), std::invalid_argument);
+  CHECK_THROWS_AS(encode(Metric{"k", std::string(kMaxMetricTextBytes + 1, 'x'), "", 6, 1.0}), std::invalid_argument);
+  auto bad = framed(m);
+  bad[4 + 1 + 1] = 'R';  // a key outside a-z 0-9 - . _
+  CHECK(refusal(bad) == ErrorCode::malformed);
+}
+
 TEST_CASE("frames arrive in pieces: the decoder waits for the whole frame, then returns them in order") {
   Bytes stream;
   for (std::uint64_t k = 0; k < 3; ++k) {
@@ -138,7 +156,7 @@ TEST_CASE("bad frames are refused with the code the peer is answered with") {
     le(big, kMaxFrameBytes + 1, 4);
     CHECK(refusal(big) == ErrorCode::oversized);
   }
-  SECTION("an unknown type") { CHECK(refusal(framed(Bytes{7})) == ErrorCode::unknown_type); }
+  SECTION("an unknown type") { CHECK(refusal(framed(Bytes{8})) == ErrorCode::unknown_type); }
   SECTION("a body that ends inside a field, or has bytes after its last") {
     Bytes s{3};
     le(s, 1, 8);

@@ -1,0 +1,127 @@
+#include "tools/app/serve_command.hpp"
+
+#include <cstdio>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "emulator/report/run_summary.hpp"
+#include "tools/app/host_plant.hpp"
+
+namespace t800emu::app {
+
+namespace {
+
+void log(const std::string& line) { fmt::print(stderr, "t800emu: serve: {}\n", line); }
+
+// One client's run, to its report or its failure; false when it failed.
+bool serve_client(const session::Registry& registry, session::Scenario scenario, host::Connection connection,
+                  const ServeOptions& options, const std::atomic<bool>& stop) {
+  const std::string peer = connection.peer();
+  log(fmt::format("{} connected", peer));
+  HostPlant* host_plant = nullptr;
+  // The connection moves into the plant when the session builds it: the hello needs the shape.
+  auto pending = std::make_shared<host::Connection>(std::move(connection));
+  scenario.plant_source = [&, pending](const program::Controller& c, const program::ParameterValues& v,
+                                       const program::ControllerShape& shape, double period_s) -> std::unique_ptr<program::Plant> {
+    auto remote = std::make_unique<host::RemotePlant>(std::move(*pending), run_hello(c, v, shape, period_s), options.pacing, options.timeouts);
+    auto p = std::make_unique<HostPlant>(std::move(remote), v.has("plant.timing") && v.is("plant.timing", "ideal"));
+    host_plant = p.get();
+    return p;
+  };
+  try {
+    session::Session run(registry, scenario);
+    // Stepped a period at a time, so that Ctrl-C is seen between periods.
+    const auto period_ps = static_cast<std::int64_t>(run.period_s() * 1e12);
+    sim::Time at = run.network().kernel().now();
+    while (!stop.load()) {
+      at = at + sim::Duration::ps(period_ps);
+      if (run.advance(at) != sim::Kernel::Outcome::time_limit || at >= run.time_bound()) break;
+    }
+    report::RunSummary summary;
+    if (stop.load()) {
+      if (host_plant != nullptr) host_plant->remote().fail(host::ErrorCode::stopping, "the emulator was stopped (Ctrl-C)");
+      summary = run.summary_so_far();
+      summary.warnings.push_back(fmt::format("stopped by Ctrl-C after {} of {} periods; the plant's metrics are not in", summary.periods, run.periods()));
+      log(fmt::format("{}: stopped after {} periods", peer, summary.periods));
+    } else {
+      summary = run.finish();
+    }
+    const std::string text = options.json ? report::format_json(summary, report::Detail::full) : report::format_text(summary, report::Detail::full);
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    std::fflush(stdout);
+    const host::Pacer& pacer = host_plant->remote().pacer();
+    if (pacer.pacing() == host::Pacing::realtime) {
+      log(fmt::format("{}: realtime: {} periods, lag behind the host clock p50 {} us, p99 {} us, max {} us; {} overrun{} (lag > one period)",
+                      peer, pacer.requests(), pacer.lag_us(0.5), pacer.lag_us(0.99), pacer.worst_lag_us(), pacer.overruns(),
+                      pacer.overruns() == 1 ? "" : "s"));
+    }
+    if (stop.load()) return false;
+    log(fmt::format("{}: run complete, {} periods", peer, summary.periods));
+    return true;
+  } catch (const net::TopologyError&) {
+    throw;  // the scenario itself is bad: no client can fix it
+  } catch (const std::exception& e) {
+    std::string_view why = e.what();
+    while (!why.empty() && why.back() == '\n') why.remove_suffix(1);
+    if (host_plant != nullptr) host_plant->remote().fail(host::ErrorCode::failed, std::string(why));
+    log(fmt::format("{}: run failed: {}", peer, why));
+    return false;
+  }
+}
+
+}  // namespace
+
+int serve(const session::Registry& registry, const session::Scenario& scenario, const ServeOptions& options,
+          const std::atomic<bool>& stop) {
+  (void)session::controller_setup(registry, scenario);  // a bad scenario is an input error before anyone connects
+  std::unique_ptr<host::Listener> listener;
+  try {
+    listener = std::make_unique<host::Listener>(options.listen);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "t800emu: error: {}\n", e.what());
+    return 2;
+  }
+  log(fmt::format("listening on {} ({}, {})", host::Endpoint{options.listen.address, listener->port()}.text(), scenario.topology.file,
+                  options.pacing == host::Pacing::realtime ? "realtime" : "lockstep"));
+  std::uint64_t served = 0;
+  while (options.clients == 0 || served < options.clients) {
+    if (stop.load()) return 130;
+    auto connection = listener->accept(options.accept_poll);
+    if (!connection) continue;
+    const bool ok = serve_client(registry, scenario, std::move(*connection), options, stop);
+    if (stop.load()) return 130;
+    ++served;
+    if (!ok && options.stop_on_fault) return 1;
+  }
+  return 0;
+}
+
+int plant(const session::Registry& registry, const session::Scenario& scenario, const PlantOptions& options) {
+  session::ControllerSetup setup = session::controller_setup(registry, scenario);
+  PlantRobot robot(setup.controller->plant(setup.values, setup.period_s), [&] {
+    host::Hello h = run_hello(*setup.controller, setup.values, setup.shape, setup.period_s);
+    h.role = host::Role::plant;
+    return h;
+  }());
+  std::optional<host::Connection> connection;
+  try {
+    connection.emplace(host::Connection::connect(options.connect, options.timeout));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "t800emu: error: {}\n", e.what());
+    return 2;
+  }
+  host::Connection& c = *connection;
+  try {
+    const host::PlantRun run = host::run_plant(c, robot, options.timeout);
+    std::string out = fmt::format("plant: {} samples taken, {} torque messages applied\n", run.periods, run.outputs);
+    for (const auto& m : robot.metrics()) out += fmt::format("{}: {:.{}f} {}\n", m.label, m.value, m.decimals, m.unit);
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    return 0;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "t800emu: plant: {}\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace t800emu::app

@@ -107,6 +107,14 @@ struct ProgramRecord {
     }
     return metrics.emplace_back(Metric{key, key, 0, "", 6});
   }
+  // Sets every field of the metric `key`, which keeps its place if it was there.
+  void put_metric(const std::string& key, const std::string& label, double value, const std::string& unit, int decimals) {
+    Metric& m = metric(key);
+    m.label = label;
+    m.value = value;
+    m.unit = unit;
+    m.decimals = decimals;
+  }
 
   // One period's end: its latency (sample to outputs) and its work time (cycle).
   void add_latency(sim::Duration latency, sim::Duration cycle) {

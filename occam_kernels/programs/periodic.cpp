@@ -117,11 +117,7 @@ void finish(PlantSide<F>& side, program::ProgramRecord& record) {
   side.plant->observe(record);
   if (side.plant->ideal_timing()) return;
   const auto put = [&](const std::string& key, const std::string& label, double value, const std::string& unit, int decimals) {
-    auto& m = record.metric(key);
-    m.label = label;
-    m.value = value;
-    m.unit = unit;
-    m.decimals = decimals;
+    record.put_metric(key, label, value, unit, decimals);
   };
   const auto& d = side.sample_to_torque;
   put("robot_latency_p50_us", "at the robot: sampling instant to torque, p50", d.percentile(50).as_us(), "us", 3);

@@ -226,11 +226,7 @@ double RobotSimulator::energy() const { return planar_ ? planar_->energy(q_.data
 
 void RobotSimulator::observe(program::ProgramRecord& record) const {
   const auto put = [&](const std::string& key, const std::string& label, double value, const std::string& unit, int decimals) {
-    auto& m = record.metric(key);
-    m.label = label;
-    m.value = value;
-    m.unit = unit;
-    m.decimals = decimals;
+    record.put_metric(key, label, value, unit, decimals);
   };
   put("worst_tracking_error_rad", "tracking: worst |q - q_d|", worst_, "rad", 6);
   const double span = window_s_ > 0 ? window_s_ : 1;

@@ -70,7 +70,6 @@ TEST_CASE("the host link variants: samples and torques cross as link bytes, and 
   const auto host = shipped_run("single-host.top");
   CHECK(link_named(host, "HOST.link0 -> cpu.link0").bytes == 20 * 32);
   CHECK(link_named(host, "cpu.link0 -> HOST.link0").bytes == 20 * 8);
-  CHECK(host.output_hash == plain.output_hash);  // the same torques: only their timing moved
   // By hand, in bit times at 20 Mbit/s (50 ns), t800-timing.md §6: the sample's last byte has
   // fully arrived 31 x 11.5 + 11 = 367.5 after its first starts (18.375 us); the torques' output
   // ends at the ack of their last byte, 7 x 11.5 + 5.5 + 2 = 88 after the first starts (4.4 us).
@@ -83,6 +82,14 @@ TEST_CASE("the host link variants: samples and torques cross as link bytes, and 
   // The farm's master and the pipeline's ends take the same path.
   CHECK(shipped_run("farm3-host.top").latency_worst_us - shipped_run("farm3.top").latency_worst_us == Approx(added));
   CHECK(shipped_run("pipeline4-host.top").latency_worst_us - shipped_run("pipeline4.top").latency_worst_us == Approx(added));
+}
+
+TEST_CASE("with ideal plant timing the host link moves only the torques' timing, not their values", "[networks][host]") {
+  const auto ideal = [](const std::string& name) {
+    return test::run(net::load_topology(std::string(T800EMU_TOPOLOGY_DIR) + "/" + name),
+                     {test::setting("periods", "20"), test::setting("plant.timing", "ideal")});
+  };
+  CHECK(ideal("single-host.top").output_hash == ideal("single.top").output_hash);
 }
 
 TEST_CASE("a host link on only one end of a pipeline is refused at the node without one", "[networks][host]") {

@@ -27,13 +27,7 @@ void HostPlant::sample(std::span<double> values) {
 void HostPlant::hold(std::span<const double> outputs) { remote_->outputs(outputs_++, now_.ps(), outputs); }
 
 void HostPlant::observe(program::ProgramRecord& record) const {
-  for (const auto& m : remote_->finish(samples_)) {
-    auto& r = record.metric(m.key);
-    r.label = m.label;
-    r.unit = m.unit;
-    r.decimals = m.decimals;
-    r.value = m.value;
-  }
+  for (const auto& m : remote_->finish(samples_)) record.put_metric(m.key, m.label, m.value, m.unit, m.decimals);
 }
 
 std::vector<host::Metric> PlantRobot::metrics() const {

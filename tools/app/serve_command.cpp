@@ -14,18 +14,24 @@ namespace {
 
 void log(const std::string& line) { fmt::print(stderr, "t800emu: serve: {}\n", line); }
 
-// One client's run, to its report or its failure; false when it failed.
-bool serve_client(const session::Registry& registry, session::Scenario scenario, host::Connection connection,
-                  const ServeOptions& options, const std::atomic<bool>& stop) {
+// One client's run, to its report or its failure; false when it failed. The hellos are
+// exchanged before the session is built, so a peer that is not a plant for this run costs no
+// emulation.
+bool serve_client(const session::Registry& registry, session::Scenario scenario, const host::Hello& hello, bool ideal,
+                  host::Connection connection, const ServeOptions& options, const std::atomic<bool>& stop) {
   const std::string peer = connection.peer();
   log(fmt::format("{} connected", peer));
+  std::unique_ptr<host::RemotePlant> remote;
+  try {
+    remote = std::make_unique<host::RemotePlant>(std::move(connection), hello, options.pacing, options.timeouts);
+  } catch (const std::exception& e) {
+    log(fmt::format("{}: refused: {}", peer, e.what()));
+    return false;
+  }
   HostPlant* host_plant = nullptr;
-  // The connection moves into the plant when the session builds it: the hello needs the shape.
-  auto pending = std::make_shared<host::Connection>(std::move(connection));
-  scenario.plant_source = [&, pending](const program::Controller& c, const program::ParameterValues& v,
-                                       const program::ControllerShape& shape, double period_s) -> std::unique_ptr<program::Plant> {
-    auto remote = std::make_unique<host::RemotePlant>(std::move(*pending), run_hello(c, v, shape, period_s), options.pacing, options.timeouts);
-    auto p = std::make_unique<HostPlant>(std::move(remote), v.has("plant.timing") && v.is("plant.timing", "ideal"));
+  scenario.plant_source = [&](const program::Controller&, const program::ParameterValues&, const program::ControllerShape&,
+                              double) -> std::unique_ptr<program::Plant> {
+    auto p = std::make_unique<HostPlant>(std::move(remote), ideal);
     host_plant = p.get();
     return p;
   };
@@ -74,7 +80,10 @@ bool serve_client(const session::Registry& registry, session::Scenario scenario,
 
 int serve(const session::Registry& registry, const session::Scenario& scenario, const ServeOptions& options,
           const std::atomic<bool>& stop) {
-  (void)session::controller_setup(registry, scenario);  // a bad scenario is an input error before anyone connects
+  // A bad scenario is an input error before anyone connects; the hello is the same for every client.
+  const session::ControllerSetup setup = session::controller_setup(registry, scenario);
+  const host::Hello hello = run_hello(*setup.controller, setup.values, setup.shape, setup.period_s);
+  const bool ideal = setup.values.has("plant.timing") && setup.values.is("plant.timing", "ideal");
   std::unique_ptr<host::Listener> listener;
   try {
     listener = std::make_unique<host::Listener>(options.listen);
@@ -89,7 +98,7 @@ int serve(const session::Registry& registry, const session::Scenario& scenario, 
     if (stop.load()) return 130;
     auto connection = listener->accept(options.accept_poll);
     if (!connection) continue;
-    const bool ok = serve_client(registry, scenario, std::move(*connection), options, stop);
+    const bool ok = serve_client(registry, scenario, hello, ideal, std::move(*connection), options, stop);
     if (stop.load()) return 130;
     ++served;
     if (!ok && options.stop_on_fault) return 1;

@@ -12,7 +12,7 @@ add_library(t800emu::emulator ALIAS t800emu_emulator)
 add_library(t800emu::kernels ALIAS t800emu_kernels)
 
 set(T800EMU_LAYERS t800emu_options t800emu_sim t800emu_occam t800emu_t800 t800emu_link t800emu_net_topology t800emu_net
-                   t800emu_report t800emu_trace t800emu_picture t800emu_program t800emu_session t800emu_emulator t800emu_kernels)
+                   t800emu_report t800emu_trace t800emu_picture t800emu_program t800emu_session t800emu_occam2 t800emu_emulator t800emu_kernels)
 install(TARGETS ${T800EMU_LAYERS} t800emu EXPORT t800emuTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(dir emulator occam_kernels)

@@ -7,8 +7,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 # per-period CSV and the progress line.
 add_library(t800emu_app STATIC ${CMAKE_CURRENT_BINARY_DIR}/default_topology.cpp app/atomic_file.cpp app/period_csv.cpp
                                app/progress.cpp app/pictures.cpp
-                               app/number_text.cpp app/eval_command.cpp app/call_command.cpp)
-target_link_libraries(t800emu_app PUBLIC t800emu_kernels t800emu_session t800emu_trace t800emu_picture)
+                               app/number_text.cpp app/eval_command.cpp app/call_command.cpp app/check_command.cpp)
+target_link_libraries(t800emu_app PUBLIC t800emu_kernels t800emu_session t800emu_trace t800emu_picture t800emu_occam2)
 
 add_executable(t800emu t800emu.cpp)
 target_link_libraries(t800emu PRIVATE t800emu_app Boost::program_options)

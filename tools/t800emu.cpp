@@ -36,6 +36,7 @@
 #include "occam_kernels/programs/shipped.hpp"
 #include "tools/app/atomic_file.hpp"
 #include "tools/app/call_command.hpp"
+#include "tools/app/check_command.hpp"
 #include "tools/app/default_topology.hpp"
 #include "tools/app/eval_command.hpp"
 #include "tools/app/period_csv.hpp"
@@ -65,6 +66,7 @@ const char* kUsage = R"(usage: t800emu [run] [TOPOLOGY] [options]
        t800emu costs [--format text|json]
        t800emu eval --robot R [--kernel K] --q Q1,Q2,.. --qd .. --qdd .. [--precision P] [--format text|json]
        t800emu costs --call NAME --arg X [--format text|json]
+       t800emu check FILE.occ
        t800emu --help | --version
 
 With no topology, runs the embedded default: the paper's case study (topologies/single.top),
@@ -82,6 +84,8 @@ the 2-DOF inverse-dynamics controller on one T800-20 with on-chip RAM, 1 ms peri
                  closed-form for the paper's arm)
   costs          print the T800 cost table (every cycle count and its source); with --call
                  and --arg, the cycles of one maths library call at one argument
+  check FILE.occ parse and check an occam 2 program: silent and exit 0 when it is correct,
+                 else file:line:column: error: ... and exit 2 (docs/occam.md)
 
 Any parameter of the program or its controller (t800emu kernels lists them) can be set with
 --param NAME=VALUE, as a topology's PARAM line would; the command line wins.
@@ -319,6 +323,8 @@ std::string kernels_text(const session::Registry& registry, bool json) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // `check` has its own arguments (docs/occam.md); it takes none of the emulation options.
+  if (argc >= 2 && std::string_view(argv[1]) == "check") return app::check_command(argc - 2, argv + 2);
   po::options_description opts("Options");
   opts.add_options()
       ("help,h", "show this help")

@@ -1104,7 +1104,7 @@ class Checker {
     u.subscript = first_subscript;
     if (first_subscript != nullptr) u.index = range(*first_subscript);
     u.flags = flags;
-    u.pos = at;
+    u.pos = at.line == e.pos.line && at.column == e.pos.column && at.file == e.pos.file ? x->pos : at;  // at the name
     out.push_back(u);
   }
 

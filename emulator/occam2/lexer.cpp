@@ -105,6 +105,11 @@ class Lexer {
     }
     if (open_) {
       Line& current = out_.back();
+      if (indent < current.indent && unclosed_ != nullptr) {
+        diag_.error(ErrorClass::Syntax, unclosed_->pos,
+                    fmt::format("'{}' is not closed, expected '{}' before the line at column {}", unclosed_->text,
+                                unclosed_->text == "(" ? ")" : "]", indent + 1));
+      }
       if (indent < current.indent) {
         diag_.error(ErrorClass::Syntax, tokens.front().pos,
                     fmt::format("continuation line is indented less than the line it continues, expected column {} or more",
@@ -119,13 +124,14 @@ class Lexer {
 
   void update_open() {
     const Line& l = out_.back();
-    int depth = 0;
+    std::vector<const Token*> brackets;
     for (const Token& t : l.tokens) {
       if (t.kind != TokenKind::Symbol) continue;
-      if (t.text == "(" || t.text == "[") ++depth;
-      if (t.text == ")" || t.text == "]") --depth;
+      if (t.text == "(" || t.text == "[") brackets.push_back(&t);
+      if ((t.text == ")" || t.text == "]") && !brackets.empty()) brackets.pop_back();
     }
-    open_ = depth > 0 || continues(l.tokens.back());
+    unclosed_ = brackets.empty() ? nullptr : brackets.back();
+    open_ = unclosed_ != nullptr || continues(l.tokens.back());
   }
 
   static bool is_directive(std::string_view rest) {
@@ -320,6 +326,7 @@ class Lexer {
   std::vector<Line>& out_;
   std::vector<int> stack_;
   bool open_ = false;  // the last logical line continues on the next physical line
+  const Token* unclosed_ = nullptr;  // its innermost unclosed bracket, if any
 };
 
 }  // namespace

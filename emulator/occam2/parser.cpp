@@ -803,10 +803,11 @@ class Parser {
       no_second_operator(*e);
       return e;
     }
-    ExprPtr e = monadic_or_operand();
+    bool monadic = false;
+    ExprPtr e = monadic_or_operand(&monadic);
     Op op{};
     if (!at_eol() && dyadic_op(peek(), &op)) {
-      if (e->kind == ExprKind::Monadic || e->kind == ExprKind::Size) {
+      if (monadic) {
         diag_.error(ErrorClass::Syntax, peek().pos,
                     fmt::format("operator '{}' after a monadic operator's operand: occam has no precedence, expected "
                                 "parentheses such as '({} x) {} y'",
@@ -829,13 +830,18 @@ class Parser {
       diag_.error(ErrorClass::Syntax, peek().pos,
                   fmt::format("operator '{}' after {}: occam has no operator precedence, expected parentheses around "
                               "each operation",
-                              peek().text, e.kind == ExprKind::Dyadic ? fmt::format("'{}'", to_string(e.op)) : "a conversion"));
+                              peek().text,
+                              e.kind == ExprKind::Dyadic       ? fmt::format("'{}'", to_string(e.op))
+                              : e.kind == ExprKind::Conversion ? std::string("a conversion")
+                                                               : std::string(e.kind == ExprKind::MostPos ? "MOSTPOS" : "MOSTNEG")));
     }
   }
 
-  ExprPtr monadic_or_operand() {
+  // `*monadic` tells whether a monadic operator (or SIZE) was applied, unparenthesised.
+  ExprPtr monadic_or_operand(bool* monadic = nullptr) {
     const Token t = peek();
     Op op{};
+    if (monadic != nullptr) *monadic = !at_eol() && (monadic_op(t, &op) || t.is_keyword("SIZE"));
     if (!at_eol() && monadic_op(t, &op)) {
       DepthGuard guard(*this);
       next();

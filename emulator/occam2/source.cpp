@@ -31,6 +31,8 @@ int FileSet::load(const std::string& path, Position from) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return fail(fmt::format("cannot open file: {}", std::strerror(errno)));
   if (S_ISDIR(st.st_mode)) return fail("cannot read file: Is a directory");
+  // A device or pipe (/dev/zero, /dev/stdin) could be endless: only regular files are read.
+  if (!S_ISREG(st.st_mode)) return fail("cannot read file: not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) return fail(fmt::format("cannot open file: {}", std::strerror(errno)));
   if (static_cast<std::size_t>(st.st_size) > kMaxFileBytes) return fail("file is larger than 16 MiB (16777216 bytes)");

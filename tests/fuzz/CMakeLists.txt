@@ -13,3 +13,8 @@ target_link_options(topology_fuzz PRIVATE -fsanitize=fuzzer)
 add_executable(run_fuzz run_fuzz.cpp)
 target_link_libraries(run_fuzz PRIVATE t800emu_app)
 target_link_options(run_fuzz PRIVATE -fsanitize=fuzzer)
+
+# the occam 2 front end: lex, parse and check (seeds: tests/occam2/good and tests/occam2/bad)
+add_executable(occam2_fuzz occam2_fuzz.cpp)
+target_link_libraries(occam2_fuzz PRIVATE t800emu_occam2)
+target_link_options(occam2_fuzz PRIVATE -fsanitize=fuzzer)

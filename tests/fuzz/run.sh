@@ -10,18 +10,19 @@
 # has longer runs.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-usage="usage: tests/fuzz/run.sh topology_fuzz|run_fuzz SECONDS [LIBFUZZER_FLAG...]"
+usage="usage: tests/fuzz/run.sh topology_fuzz|run_fuzz|occam2_fuzz SECONDS [LIBFUZZER_FLAG...]"
 harness=${1:?$usage}
 seconds=${2:?$usage}
 shift 2
 case $harness in
   topology_fuzz) timeout=10 ;;
   run_fuzz) timeout=30 ;;
+  occam2_fuzz) timeout=10 dict=tests/fuzz/occam2.dict seeds="tests/occam2/good tests/occam2/bad" ;;
   *) echo "$usage" >&2; exit 64 ;;
 esac
 cmake --preset fuzz >/dev/null
 cmake --build build/fuzz --target "$harness"
 mkdir -p "build/fuzz/corpus-$harness" build/fuzz/artifacts
-exec "build/fuzz/tests/fuzz/$harness" -dict=tests/fuzz/topology.dict -max_len=8192 -timeout="$timeout" \
+exec "build/fuzz/tests/fuzz/$harness" -dict="${dict:-tests/fuzz/topology.dict}" -max_len=8192 -timeout="$timeout" \
   -rss_limit_mb=2048 -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix=build/fuzz/artifacts/ \
-  "$@" "build/fuzz/corpus-$harness" topologies tests/corpus
+  "$@" "build/fuzz/corpus-$harness" ${seeds:-topologies tests/corpus}

@@ -1278,37 +1278,52 @@ class Checker {
     }
     std::vector<std::vector<Use>> branches(p.body.size());
     for (std::size_t i = 0; i < p.body.size(); ++i) collect(*p.body[i], branches[i]);
-    for (std::size_t j = 1; j < branches.size(); ++j) {
-      for (const Use& b : branches[j]) {
-        for (std::size_t i = 0; i < j; ++i) {
-          for (const Use& a : branches[i]) {
-            if (!overlap(a, b)) continue;
-            const std::string name = b.subscript != nullptr && b.index && b.index->first == b.index->second
-                                         ? fmt::format("{}[{}]", b.decl->name, b.index->first)
-                                         : b.decl->name;
-            if ((a.flags & kWrite) && (b.flags & kWrite)) {
-              fail(ErrorClass::Usage, b.pos,
-                   fmt::format("{} is assigned in two branches of a PAR (also at line {}), expected each variable assigned by one "
-                               "parallel process", name, a.pos.line));
-            }
-            if (((a.flags & kWrite) && (b.flags & kRead)) || ((a.flags & kRead) && (b.flags & kWrite))) {
-              fail(ErrorClass::Usage, b.pos,
-                   fmt::format("{} is assigned in one branch of a PAR and used in another (line {}), expected a variable assigned "
-                               "in a PAR to be used by that branch only", name, a.pos.line));
-            }
-            if ((a.flags & kInput) && (b.flags & kInput)) {
-              fail(ErrorClass::Usage, b.pos,
-                   fmt::format("channel {} is used for input by two parallel processes (also at line {}), expected one reader",
-                               name, a.pos.line));
-            }
-            if ((a.flags & kOutput) && (b.flags & kOutput)) {
-              fail(ErrorClass::Usage, b.pos,
-                   fmt::format("channel {} is used for output by two parallel processes (also at line {}), expected one writer",
-                               name, a.pos.line));
-            }
-          }
+    // Uses grouped by name, in branch order: only uses of one name can conflict, and only
+    // when one of them writes, inputs or outputs.
+    // Names in the order they are first used, so the error reported does not depend on addresses.
+    std::map<const Decl*, std::size_t> slot;
+    std::vector<std::vector<std::pair<std::size_t, const Use*>>> by_decl;
+    for (std::size_t i = 0; i < branches.size(); ++i) {
+      for (const Use& u : branches[i]) {
+        const auto [it, fresh] = slot.emplace(u.decl, by_decl.size());
+        if (fresh) by_decl.emplace_back();
+        by_decl[it->second].emplace_back(i, &u);
+      }
+    }
+    for (const auto& uses : by_decl) {
+      for (std::size_t jb = 0; jb < uses.size(); ++jb) {
+        for (std::size_t ia = 0; ia < jb; ++ia) {
+          const auto& [branch_a, ua] = uses[ia];
+          const auto& [branch_b, ub] = uses[jb];
+          if (branch_a == branch_b || ((ua->flags | ub->flags) & (kWrite | kInput | kOutput)) == 0) continue;
+          if (overlap(*ua, *ub)) par_conflict(*ua, *ub);
         }
       }
+    }
+  }
+
+  [[noreturn]] void par_conflict_at(const Use& b, const std::string& message) const { fail(ErrorClass::Usage, b.pos, message); }
+
+  // Reports a's and b's conflict, if they conflict (b is the later use).
+  void par_conflict(const Use& a, const Use& b) const {
+    const std::string name = b.subscript != nullptr && b.index && b.index->first == b.index->second
+                                 ? fmt::format("{}[{}]", b.decl->name, b.index->first)
+                                 : b.decl->name;
+    if ((a.flags & kWrite) && (b.flags & kWrite)) {
+      par_conflict_at(b, fmt::format("{} is assigned in two branches of a PAR (also at line {}), expected each variable assigned "
+                                     "by one parallel process", name, a.pos.line));
+    }
+    if (((a.flags & kWrite) && (b.flags & kRead)) || ((a.flags & kRead) && (b.flags & kWrite))) {
+      par_conflict_at(b, fmt::format("{} is assigned in one branch of a PAR and used in another (line {}), expected a variable "
+                                     "assigned in a PAR to be used by that branch only", name, a.pos.line));
+    }
+    if ((a.flags & kInput) && (b.flags & kInput)) {
+      par_conflict_at(b, fmt::format("channel {} is used for input by two parallel processes (also at line {}), expected one reader",
+                                     name, a.pos.line));
+    }
+    if ((a.flags & kOutput) && (b.flags & kOutput)) {
+      par_conflict_at(b, fmt::format("channel {} is used for output by two parallel processes (also at line {}), expected one "
+                                     "writer", name, a.pos.line));
     }
   }
 

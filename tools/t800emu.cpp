@@ -38,6 +38,7 @@
 #include "occam_kernels/programs/shipped.hpp"
 #include "tools/app/atomic_file.hpp"
 #include "tools/app/call_command.hpp"
+#include "tools/app/check_command.hpp"
 #include "tools/app/default_topology.hpp"
 #include "tools/app/eval_command.hpp"
 #include "tools/app/period_csv.hpp"
@@ -72,6 +73,7 @@ const char* kUsage = R"(usage: t800emu [run] [TOPOLOGY] [options]
        t800emu plan SWEEP [--jobs N] [--csv FILE] [--json FILE] [--top K]
        t800emu serve [TOPOLOGY] --listen [ADDRESS:]PORT [--pacing lockstep|realtime] [--clients N]
        t800emu plant [TOPOLOGY] --connect ADDRESS:PORT
+       t800emu check FILE.occ
        t800emu --help | --version
 
 With no topology, runs the embedded default: the paper's case study (topologies/single.top),
@@ -95,6 +97,8 @@ the 2-DOF inverse-dynamics controller on one T800-20 with on-chip RAM, 1 ms peri
   serve          emulate the topology with its plant at the far end of the host link, a TCP
                  connection (docs/real-time.md): one run per client, each report on stdout
   plant          run the topology's robot simulator against a serving emulator
+  check FILE.occ parse and check an occam 2 program: silent and exit 0 when it is correct,
+                 else file:line:column: error: ... and exit 2 (docs/occam.md)
 
 Any parameter of the program or its controller (t800emu kernels lists them) can be set with
 --param NAME=VALUE, as a topology's PARAM line would; the command line wins.
@@ -392,6 +396,8 @@ int host_command(const std::string& command, const po::variables_map& vm, const 
 }
 
 int main(int argc, char** argv) {
+  // `check` has its own arguments (docs/occam.md); it takes none of the emulation options.
+  if (argc >= 2 && std::string_view(argv[1]) == "check") return app::check_command(argc - 2, argv + 2);
   po::options_description opts("Options");
   opts.add_options()
       ("help,h", "show this help")
@@ -460,7 +466,7 @@ int main(int argc, char** argv) {
     command = words[0];
     words.erase(words.begin());
   } else if (words.size() > 1) {  // "t800emu FILE" runs FILE; two words start with a command
-    print_error(fmt::format("unknown command '{}' (expected run, compare, graph, kernels, costs, eval, plan, serve or plant)", words[0]));
+    print_error(fmt::format("unknown command '{}' (expected run, compare, graph, kernels, costs, eval, plan, serve, plant or check)", words[0]));
     return kUsageError;
   }
   if (command == "plan") {

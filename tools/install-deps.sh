@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(g++ cmake ninja-build libboost-dev libboost-program-options-dev libfmt-dev catch2
           nlohmann-json3-dev liborocos-kdl-dev clang libclang-rt-14-dev graphviz
           chromium fonts-dejavu-core libpng-dev
-          libtomlplusplus-dev libopenmpi-dev openmpi-bin)
+          libtomlplusplus-dev libopenmpi-dev openmpi-bin python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

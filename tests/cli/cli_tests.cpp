@@ -515,7 +515,7 @@ TEST_CASE("the paper column is shown only for a run set up as the paper measured
 // temporary that holds q1 + q2 for COS (1), COS's frame at the deepest (RWork, XWork, G, N, Odd,
 // the saved Iptr, the parameter X: 7), and the scheduler's 5 words below Wptr: 48 words, 192
 // bytes. With the code in external memory the on-chip part is 0x70 reserved + 192 = 304 bytes.
-TEST_CASE("the report gives each processor's memory map; the case study's workspace is 192 bytes", "[cli][memory]") {
+TEST_CASE("the report gives each processor's memory map, the case study's workspace is 192 bytes", "[cli][memory]") {
   const TempDir dir;
   const Result r = run({"run", kSingleTop, "--periods", "2", "--format", "json"});
   const json j = parse_report(r);

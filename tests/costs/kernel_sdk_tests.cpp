@@ -280,7 +280,7 @@ TEST_CASE("BYTE arithmetic is checked into 0..255, or masked for the modulo oper
   CHECK(b.value() == 144);
 }
 
-TEST_CASE("checked INT operators raise the errors occam defines; the modulo ones wrap", "[costs][sdk][int]") {
+TEST_CASE("checked INT operators raise the errors occam defines, the modulo ones wrap", "[costs][sdk][int]") {
   Machine m;
   Workspace ws(m.p, MemoryConfig{}, {});
   Int x(ws), big(ws, 0x7FFFFFFF), zero(ws, 0), minint(ws, INT32_MIN);

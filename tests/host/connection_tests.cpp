@@ -48,7 +48,7 @@ Error error_in(const std::vector<std::uint8_t>& bytes) {
 
 }  // namespace
 
-TEST_CASE("endpoints: a port alone is loopback; an address is taken as given; bad ones are refused") {
+TEST_CASE("endpoints: a port alone is loopback, an address is taken as given, bad ones are refused") {
   CHECK(Endpoint::parse("5000").text() == "127.0.0.1:5000");
   CHECK(Endpoint::parse("0.0.0.0:80").address == "0.0.0.0");
   CHECK(Endpoint::parse("[::1]:7").text() == "[::1]:7");
@@ -111,7 +111,7 @@ TEST_CASE("a peer that closes inside a frame is reported with the bytes that cam
   }
 }
 
-TEST_CASE("a bad frame is answered with its error frame and closed; the listener serves the next peer") {
+TEST_CASE("a bad frame is answered with its error frame and closed, the listener serves the next peer") {
   Listener listener(Endpoint::parse("127.0.0.1:0"));
   for (int round = 0; round < 3; ++round) {
     RawPeer peer(listener.port());

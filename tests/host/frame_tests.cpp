@@ -77,7 +77,7 @@ TEST_CASE("a request is type 2, the period and the emulated instant of its sampl
   CHECK(std::get<Request>(decode_one(framed(q))) == Request{7, 7'000'000'000LL});
 }
 
-TEST_CASE("a sample (type 3) is its period and counted REAL64 values; outputs (4) add the emulated instant") {
+TEST_CASE("a sample (type 3) is its period and counted REAL64 values, outputs (4) add the emulated instant") {
   Bytes s{3};
   le(s, 41, 8);
   le(s, 2, 2);
@@ -97,7 +97,7 @@ TEST_CASE("a sample (type 3) is its period and counted REAL64 values; outputs (4
   CHECK(std::get<Outputs>(decode_one(framed(o))) == out);
 }
 
-TEST_CASE("an error frame carries its code and text; a long text is cut, never refused") {
+TEST_CASE("an error frame carries its code and text, a long text is cut, never refused") {
   Bytes e{5};
   le(e, 6, 2);
   le(e, 2, 2);

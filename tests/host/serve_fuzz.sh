@@ -19,10 +19,10 @@ while ! grep -q "listening on" "$tmp/serve.err" 2>/dev/null; do
   sleep 0.05
 done
 port=$(sed -n 's/.*listening on 127\.0\.0\.1:\([0-9]*\).*/\1/p' "$tmp/serve.err")
-# The paper's controller: robot paper, 8 sample values, 2 torques, 1 ms.
-"$fuzz" "$port" 2000 1 paper 8 2 1000000 || fail "warm-up"
+# The paper's controller (its hello names it paper-2dof): 8 sample values, 2 torques, 1 ms.
+"$fuzz" "$port" 2000 1 paper-2dof 8 2 1000000 || fail "warm-up"
 before=$(rss_kb)
-"$fuzz" "$port" "$frames" 2 paper 8 2 1000000 || fail "fuzz"
+"$fuzz" "$port" "$frames" 2 paper-2dof 8 2 1000000 || fail "fuzz"
 after=$(rss_kb)
 echo "serve's resident memory: $before kB after 2000 bad frames, $after kB after $frames more"
 [ $((after - before)) -lt 16384 ] || fail "memory grew by $((after - before)) kB"

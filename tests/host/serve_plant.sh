@@ -56,7 +56,7 @@ case $case in
     ;;
   bad_peer)
     start_server "$tops/single-host.top" --periods 50 --clients 2
-    python3 -c "import socket,sys; s=socket.create_connection(('127.0.0.1',int(sys.argv[1]))); s.sendall(b'\xff\xff\xff\x7fgarbage'); print(s.recv(4096)); s.close()" "$port" > "$tmp/noise.out" \
+    python3 -c "import socket,sys; s=socket.create_connection(('127.0.0.1',int(sys.argv[1]))); s.sendall(b'\xff\xff\xff\x7fgarbage'); print(b''.join(iter(lambda: s.recv(4096), b''))); s.close()" "$port" > "$tmp/noise.out" \
       || fail "the noisy peer could not connect"
     "$bin" plant "$tops/single-host.top" --connect "127.0.0.1:$port" --periods 50 > /dev/null || fail "plant failed after the noise"
     wait_server 0

@@ -47,7 +47,7 @@ TEST_CASE("occam has no implicit conversions: INT + REAL32 is an error, a conver
   CHECK(failure(in_proc("  INT i:\n  INT16 s:\n  i := INT ROUND s\n")).error_class == ErrorClass::Type);
 }
 
-TEST_CASE("comparisons give BOOL; AND and OR need BOOL; shifts take an INT count") {
+TEST_CASE("comparisons give BOOL, AND and OR need BOOL, shifts take an INT count") {
   const Compilation c = checked(in_proc("  BOOL b:\n  b := 1.0(REAL32) < 2.0(REAL32)\n"));
   CHECK(assigned(c).type.prim == Prim::Bool);
   CHECK(ok(in_proc("  BYTE x:\n  x := x << 2\n")));
@@ -88,7 +88,7 @@ TEST_CASE("protocols: sequential, counted and tagged items are checked at ! and 
   CHECK(p->variants[1].tag_index == 1);
 }
 
-TEST_CASE("a timer input is a TimerRead of an INT; ? AFTER needs a timer") {
+TEST_CASE("a timer input is a TimerRead of an INT, ? AFTER needs a timer") {
   const Compilation c = checked(in_proc("  TIMER t:\n  INT now:\n  t ? now\n"));
   const Process* p = c.program.specs.back()->body.get();
   while (p->kind == ProcessKind::Scoped) p = p->body[0].get();
@@ -96,7 +96,7 @@ TEST_CASE("a timer input is a TimerRead of an INT; ? AFTER needs a timer") {
   CHECK(failure(in_proc("  CHAN OF INT c:\n  c ? AFTER 3\n")).error_class == ErrorClass::Type);
 }
 
-TEST_CASE("usage: parallel assignment and shared channel ends are errors; disjoint elements are not") {
+TEST_CASE("usage: parallel assignment and shared channel ends are errors, disjoint elements are not") {
   CHECK(failure(in_proc("  INT x:\n  PAR\n    x := 1\n    x := 2\n")).error_class == ErrorClass::Usage);
   CHECK(ok(in_proc("  [2]INT a:\n  PAR\n    a[0] := 1\n    a[1] := 2\n")));
   CHECK(ok(in_proc("  [5]CHAN OF INT c:\n  PAR\n    c[4] ! 1\n    PAR i = 0 FOR 4\n      c[i] ! i\n")));          // 4 vs 0..3
@@ -109,7 +109,7 @@ TEST_CASE("usage: parallel assignment and shared channel ends are errors; disjoi
   CHECK(failure(send + in_proc("  CHAN OF INT c:\n  PAR\n    send (c)\n    send (c)\n")).error_class == ErrorClass::Usage);
 }
 
-TEST_CASE("FUNCTIONs have no side effects; VALs and replicator indices are not assigned") {
+TEST_CASE("FUNCTIONs have no side effects, VALs and replicator indices are not assigned") {
   CHECK(failure("INT FUNCTION f (INT x) IS x :\n").error_class == ErrorClass::Usage);
   CHECK(failure(in_proc("  VAL INT n IS 1:\n  n := 2\n")).error_class == ErrorClass::Usage);
   CHECK(failure(in_proc("  SEQ i = 0 FOR 2\n    i := 1\n")).error_class == ErrorClass::Usage);

@@ -57,7 +57,7 @@ TEST_CASE("reals keep their spelling, with or without an exponent") {
   CHECK(t[4].text == "3.25E-2");
 }
 
-TEST_CASE("comments and blank lines make no lines; names may hold dots") {
+TEST_CASE("comments and blank lines make no lines, names may hold dots") {
   const auto lines = lexed("-- a comment\n\n  out.string -- after\n");
   REQUIRE(lines.size() == 1);
   CHECK(lines[0].indent == 2);
@@ -75,7 +75,7 @@ TEST_CASE("a line ending in an operator, a comma or := continues on the next") {
   CHECK(lines[1].tokens.size() == 7);
 }
 
-TEST_CASE("keywords are upper case; lower case words are names") {
+TEST_CASE("keywords are upper case, lower case words are names") {
   const auto lines = lexed("SEQ seq\n");
   CHECK(lines[0].tokens[0].kind == TokenKind::Keyword);
   CHECK(lines[0].tokens[1].kind == TokenKind::Name);

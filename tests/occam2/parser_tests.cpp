@@ -28,7 +28,7 @@ TEST_CASE("a PROC with VAL, reference, channel and open-array parameters") {
   CHECK(body_of(p).kind == ProcessKind::Skip);
 }
 
-TEST_CASE("SEQ, PAR and PRI PAR hold their components; a replicator its index, base and count") {
+TEST_CASE("SEQ, PAR and PRI PAR hold their components, a replicator its index, base and count") {
   const Program p = parsed(in_proc("  SEQ\n    PAR\n      SKIP\n      STOP\n    PRI PAR\n      SKIP\n    SEQ i = 0 FOR 4\n      SKIP\n"));
   const Process& seq = body_of(p);
   REQUIRE(seq.kind == ProcessKind::Seq);
@@ -45,7 +45,7 @@ TEST_CASE("SEQ, PAR and PRI PAR hold their components; a replicator its index, b
   CHECK(rep.pos.column == 5);
 }
 
-TEST_CASE("mixing operators without parentheses is an error; with them it parses") {
+TEST_CASE("mixing operators without parentheses is an error, with them it parses") {
   const Program p = parsed(in_proc("  INT x:\n  x := (1 + 2) * 3\n"));
   const Process& assign = *body_of(p).body[0];
   REQUIRE(assign.kind == ProcessKind::Assign);
@@ -147,7 +147,7 @@ TEST_CASE("ALT and PRI ALT: input, timer and SKIP guards, preconditions, nested 
   CHECK(alt.alternatives[3].process->replicator.has_value());
 }
 
-TEST_CASE("protocols: simple, sequential, counted and tagged; the tagged input") {
+TEST_CASE("protocols: simple, sequential, counted and tagged, the tagged input") {
   const Program p = parsed(
       "PROTOCOL A IS INT; REAL32:\nPROTOCOL B IS INT::[]BYTE:\nPROTOCOL C\n  CASE\n    go; INT\n    halt\n:\n"
       "PROC p (CHAN OF C c)\n  INT x:\n  c ? CASE\n    go; x\n      SKIP\n    halt\n      SKIP\n:\n");

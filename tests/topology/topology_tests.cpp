@@ -148,7 +148,7 @@ TEST_CASE("processor attributes come in any order", "[topology]") {
   CHECK(t.program == "p.v2");
 }
 
-TEST_CASE("CODE places the code apart from the workspace; without it the code goes with MEMORY", "[topology]") {
+TEST_CASE("CODE places the code apart from the workspace, without it the code goes with MEMORY", "[topology]") {
   const Topology t = parse_topology("NODE a : MEMORY onchip CODE external WAIT 2\n"
                                     "NODE b : MEMORY external\n"
                                     "NODE c : CODE onchip MEMORY external WAIT 0\n"

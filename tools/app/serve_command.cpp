@@ -35,8 +35,11 @@ bool serve_client(const session::Registry& registry, session::Scenario scenario,
     host_plant = p.get();
     return p;
   };
+  // Outlives the try block: a failed run's plant (owned by the session) is told why in the catch.
+  std::unique_ptr<session::Session> session;
   try {
-    session::Session run(registry, scenario);
+    session = std::make_unique<session::Session>(registry, scenario);
+    session::Session& run = *session;
     // Stepped a period at a time, so that Ctrl-C is seen between periods.
     const auto period_ps = static_cast<std::int64_t>(run.period_s() * 1e12);
     sim::Time at = run.network().kernel().now();

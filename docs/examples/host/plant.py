@@ -98,7 +98,7 @@ def main(host, port):
             sys.exit("the emulator's first frame is not its hello")
         version, _role, precision, period_ns, joints, n_sample, n_out, n = struct.unpack_from("<HBBIHHHB", body)
         robot = body[15:15 + n].decode()
-        if robot != "paper" or (n_sample, n_out) != (8, 2):
+        if robot not in ("paper", "paper-2dof") or (n_sample, n_out) != (8, 2):
             sys.exit(f"this plant is the paper's arm (8 sample values, 2 torques); the emulator runs {robot}")
         name = robot.encode()
         sock.sendall(frame(HELLO, struct.pack("<HBBIHHHB", version, 1, precision, period_ns, joints, n_sample, n_out, len(name)) + name))

@@ -94,11 +94,11 @@ table() {  # title files...
   echo
   shift
   echo '```'
-  "$bin" compare "$@" --periods 200 --max-time 10 | sed "s|$tmp/||g"
+  "$bin" compare "$@" --periods 200 --max-time 10 --param plant.timing=ideal | sed "s|$tmp/||g"
   echo '```'
   echo
 }
-table "PUMA 560, T800-20, links at 20 Mbit/s (t800emu compare $puma --periods 200 --max-time 10)" $puma
+table "PUMA 560, T800-20, links at 20 Mbit/s (t800emu compare $puma --periods 200 --max-time 10 --param plant.timing=ideal: the torques act at their sample's instant, so the farms' late torques cannot make the robot diverge and end the run)" $puma
 variant 's/^\(.*NODE.*\)SPEED 20/\1SPEED 30/' -t800-30
 table "PUMA 560, T800-30, links at 20 Mbit/s (the same files with every NODE at SPEED 30)" \
   "$tmp/puma560-single-t800-30.top" "$tmp/puma560-pipeline6-t800-30.top" "$tmp/puma560-farm3-t800-30.top" \

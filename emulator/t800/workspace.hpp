@@ -73,7 +73,18 @@ class Workspace {
         memory_(memory),
         options_(options),
         use_(memory.use != nullptr ? &memory.use->part(&p) : nullptr),
+        repeats_(use_ != nullptr ? &use_->repeats : &kNotCounting),
         external_(memory.any_external()) {}
+  // A library routine's frame: the caller's process, layout and memory-map part, without looking
+  // the part up again (it runs at every call).
+  struct SameProcess {};
+  Workspace(SameProcess, const Workspace& caller)
+      : process_(caller.process_),
+        memory_(caller.memory_),
+        options_(caller.options_),
+        use_(caller.use_),
+        repeats_(caller.repeats_),
+        external_(caller.external_) {}
   ~Workspace() {
     if (use_ != nullptr) use_->live_words -= next_slot_;
   }
@@ -85,7 +96,7 @@ class Workspace {
   // charges, so it is the floor of all code bytes so far over 4 either way.
   [[gnu::always_inline]] void charge(Cost c) {
     std::uint64_t cycles = c.cycles();
-    if (use_ != nullptr && use_->repeats == 0) [[unlikely]] memory_.use->add_code(c.code_bytes());
+    if (*repeats_ == 0) [[unlikely]] memory_.use->add_code(c.code_bytes());
     if (external_) [[unlikely]] cycles += external_cost(c);
     process_->charge(cycles);
   }
@@ -141,7 +152,11 @@ class Workspace {
   occam::Process* process_;
   MemoryConfig memory_;
   CompileOptions options_;
+  // Without a memory map nothing is counted: the check reads a shared non-zero value, so that
+  // charge() tests one load and not a null pointer first (it runs at every instruction charged).
+  static constexpr int kNotCounting = 1;
   MemoryUse::ProcessPart* use_;
+  const int* repeats_;  // use_->repeats, or kNotCounting
   bool external_;
   std::uint16_t next_slot_ = 0;
   std::uint32_t fetch_bytes_ = 0;

@@ -21,7 +21,7 @@ struct Frame {
   t800::Workspace ws;
   std::string_view routine;
   std::optional<t800::CodeOnce> once;  // the routine's code counts once on a processor (memory map)
-  Frame(t800::Workspace& c, std::string_view name) : caller(c), ws(c.process(), c.memory(), c.options()), routine(name) {}
+  Frame(t800::Workspace& c, std::string_view name) : caller(c), ws(t800::Workspace::SameProcess{}, c), routine(name) {}
 
   // call; ajw -size (one nfix).
   void enter() {

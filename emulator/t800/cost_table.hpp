@@ -233,9 +233,13 @@ inline constexpr std::array<SpeedGrade, 6> speed_grades = {{
     {"17.5", 7}, {"20", 8}, {"22.5", 9}, {"25", 10}, {"30", 12}, {"35", 14},
 }};
 inline constexpr int max_wait_states = 15;  // §3: MemWait 0..15 extra cycles [T805DS-feat]
+// §4b FPU/CPU overlap, a modelling suggestion (L), used only with CompileOptions::fpu_overlap:
+// the integer unit spends one cycle issuing an FPU op (its opr; a pfix before it is the
+// integer unit's too), and the FPU the rest of the op's listed time.
+inline constexpr std::int64_t fpu_issue_cycles = 1;
 }  // namespace facts
 
-inline constexpr std::array<Fact, 18> kFacts = {{
+inline constexpr std::array<Fact, 19> kFacts = {{
     {"ClockIn", facts::clock_in_khz, "kHz", "§0 [T805DS-feat]", 'H'},
     {"timer 0 tick (high priority)", facts::timer0_tick_ns, "ns", "§5 [T4NB], [ED-pc]", 'H'},
     {"timer 1 tick (low priority)", facts::timer1_tick_ns, "ns", "§5 [T4NB], [NC-tem]", 'H'},
@@ -254,7 +258,26 @@ inline constexpr std::array<Fact, 18> kFacts = {{
     {"next data byte after an ack's start bit", facts::link_ack_to_data_half_bits, "half bit times", "§6 [UZ-661] ~5-6 bit periods; Table 8.1 @20 one way and both ways", 'M'},
     {"speed grades", 0, "MHz", "§0 [T400DS-p8]: 17.5 20 22.5 25 30 35", 'H'},
     {"link speeds", 0, "Mbit/s", "§6 [DZ-links]: 5 10 20", 'H'},
+    {"FPU op issue (overlap model only)", facts::fpu_issue_cycles, "cycles", "§4b modelling suggestion; [T4xxDS-p63] states the concurrency only", 'L'},
 }};
+
+// FPU/CPU overlap (§4b, L; docs/cost-model.md): the cycles an FPU arithmetic op keeps the FPU
+// busy after the integer unit has issued it, its listed [T4NB] time less the issue. A direct
+// op's row holds its pfix too; a selector op's row is the op alone (ldc and fpentry apart).
+// Loads, stores, compares and conversions are taken as not overlapping (0).
+constexpr std::uint32_t fpu_busy_cycles(Instr i) {
+  constexpr std::uint32_t pfix = 1, issue = facts::fpu_issue_cycles;
+  switch (i) {
+    case Instr::fpadd: case Instr::fpsub: case Instr::fpmulsn: case Instr::fpmuldb: case Instr::fpdivsn:
+    case Instr::fpdivdb: case Instr::fpldnladdsn: case Instr::fpldnladddb: case Instr::fpldnlmulsn:
+    case Instr::fpldnlmuldb:
+      return info(i).cycles - pfix - issue;
+    case Instr::fpumulby2: case Instr::fpudivby2: return info(i).cycles - issue;
+    default: return 0;
+  }
+}
+static_assert(fpu_busy_cycles(Instr::fpadd) == 6 - 1 && fpu_busy_cycles(Instr::fpmuldb) == 18 - 1 &&
+              fpu_busy_cycles(Instr::fpumulby2) == 6 - 1 && fpu_busy_cycles(Instr::fpldnlsn) == 0);
 
 // Number of pfix/nfix bytes needed to encode operand n (t800-timing.md §1: each extra 4 bits of
 // operand costs one prefix, one cycle).

@@ -199,6 +199,22 @@ template <class F>
   ws.charge(o.push);
 }
 
+// FPU/CPU overlap (Workspace::charge_after_fpu): the integer instructions that begin pushing
+// `o`, its address before the fpldnl, and what follows them. 0.0 (fpldzero) and a value
+// already on the stack begin with no integer instruction.
+template <class F>
+[[gnu::always_inline]] inline Cost integer_lead(const Operand<F>& o);
+template <class F>
+[[gnu::always_inline]] inline Cost after_lead(const Operand<F>& o);
+
+// Charge `a` pushed, then `b` pushed, then `tail`; the integer lead is that of the first push
+// with code (if `a` is on the stack already, `b`'s address is the first instruction).
+template <class F>
+[[gnu::always_inline]] inline void charge_pushes(Workspace& ws, const Operand<F>& a, const Operand<F>& b, Cost tail) {
+  if (a.push != Cost{}) ws.charge_after_fpu(integer_lead(a), after_lead(a) + b.push + tail);
+  else ws.charge_after_fpu(integer_lead(b), after_lead(b) + tail);
+}
+
 template <class F>
 [[gnu::always_inline]] inline F apply(BinOp op, F a, F b) {
   switch (op) {
@@ -224,6 +240,15 @@ template <class F>
 }
 
 template <class F>
+[[gnu::always_inline]] inline Cost integer_lead(const Operand<F>& o) {
+  return addressable(o) ? o.address : Cost{};
+}
+template <class F>
+[[gnu::always_inline]] inline Cost after_lead(const Operand<F>& o) {
+  return addressable(o) ? Cost::of(FpTraits<F>::load) : o.push;
+}
+
+template <class F>
 [[gnu::always_inline]] inline Fp<F> binary(Workspace& ws, Operand<F> a, Operand<F> b, BinOp op) {
   const F value = apply(op, a.value, b.value);
   if (a.kind == Operand<F>::Kind::constant && b.kind == Operand<F>::Kind::constant) {
@@ -234,27 +259,35 @@ template <class F>
   if (op == BinOp::mul || op == BinOp::div) {
     if (op == BinOp::mul && is_constant(a, F{2})) std::swap(a, b);
     if (is_constant(b, F{2})) {
-      constexpr Cost mulby2 = selector_cost(Instr::fpumulby2), divby2 = selector_cost(Instr::fpudivby2);
-      ws.charge(a.push + (op == BinOp::mul ? mulby2 : divby2));
+      const Instr by2 = op == BinOp::mul ? Instr::fpumulby2 : Instr::fpudivby2;
+      // ldc n (integer) begins the selector sequence when a is on the stack already
+      if (a.push != Cost{}) ws.charge_after_fpu(integer_lead(a), after_lead(a) + selector_cost(by2));
+      else ws.charge_after_fpu(Cost::of(Instr::ldc, selector_code(by2)), Cost::of(Instr::fpentry) + Cost::of(by2));
+      ws.fpu_started(by2);
       return Fp<F>(ws, value, a.depth);
     }
   }
   const bool fusable = op == BinOp::add || op == BinOp::mul;
-  const Cost fused = Cost::of(op == BinOp::add ? FpTraits<F>::load_add : FpTraits<F>::load_mul);
+  const Instr fused_op = op == BinOp::add ? FpTraits<F>::load_add : FpTraits<F>::load_mul;
+  const Cost fused = Cost::of(fused_op);
   if (fusable && addressable(b)) {
-    ws.charge(a.push + b.address + fused);
+    if (a.push != Cost{}) ws.charge_after_fpu(integer_lead(a), after_lead(a) + b.address + fused);
+    else ws.charge_after_fpu(b.address, fused);
+    ws.fpu_started(fused_op);
     return Fp<F>(ws, value, std::max<std::uint8_t>(a.depth, 2));
   }
   if (fusable && addressable(a)) {
     // b is on the stack already, or 0.0 (fpldzero); + and * commute
-    ws.charge(b.push + a.address + fused);
+    if (b.push != Cost{}) ws.charge_after_fpu(integer_lead(b), after_lead(b) + a.address + fused);
+    else ws.charge_after_fpu(a.address, fused);
+    ws.fpu_started(fused_op);
     return Fp<F>(ws, value, std::max<std::uint8_t>(b.depth, 2));
   }
   // Both operands on the stack. Evaluate the deeper one first.
   const int a_first = std::max<int>(a.depth, b.depth + 1);
   const int b_first = std::max<int>(b.depth, a.depth + 1);
   int depth = a_first;
-  Cost cost = a.push + b.push;
+  Cost cost{};  // after the pushes
   if (a_first > 3 && b_first < a_first) {
     depth = b_first;
     if (!fusable) cost += Cost::of(Instr::fprev);
@@ -266,19 +299,22 @@ template <class F>
     const Cost temp = Cost::of(Instr::ldlp, ws.size_words());
     cost += temp + Cost::of(FpTraits<F>::store) + temp;
     if (fusable) {
-      ws.charge(cost + fused);
+      charge_pushes(ws, a, b, cost + fused);
+      ws.fpu_started(fused_op);
       return Fp<F>(ws, value, 3);
     }
     cost += Cost::of(FpTraits<F>::load);
     depth = 3;
   }
+  Instr arith = Instr::fpadd;
   switch (op) {
-    case BinOp::add: cost += Cost::of(Instr::fpadd); break;
-    case BinOp::sub: cost += Cost::of(Instr::fpsub); break;
-    case BinOp::mul: cost += Cost::of(FpTraits<F>::mul); break;
-    case BinOp::div: cost += Cost::of(FpTraits<F>::div); break;
+    case BinOp::add: arith = Instr::fpadd; break;
+    case BinOp::sub: arith = Instr::fpsub; break;
+    case BinOp::mul: arith = FpTraits<F>::mul; break;
+    case BinOp::div: arith = FpTraits<F>::div; break;
   }
-  ws.charge(cost);
+  charge_pushes(ws, a, b, cost + Cost::of(arith));
+  ws.fpu_started(arith);
   return Fp<F>(ws, value, static_cast<std::uint8_t>(depth));
 }
 
@@ -338,6 +374,7 @@ template <detail::CostedValue A>
   Workspace& ws = a.workspace();
   if (a.operand().kind == Operand<F>::Kind::constant) return Fp<F>::folded(ws, -a.value());
   ws.charge(Cost::of(FpTraits<F>::zero) + a.operand().push + Cost::of(Instr::fpsub));
+  ws.fpu_started(Instr::fpsub);
   return Fp<F>(ws, -a.value(), static_cast<std::uint8_t>(std::max<int>(2, a.operand().depth + 1)));
 }
 
@@ -350,7 +387,13 @@ template <class F>
     assign_constant(*this, e.value());
     return *this;
   }
-  ws_->charge(store_);
+  // ldlp x may run while the FPU finishes; fpstnl waits for it (overlap model)
+  if (kind_ == Operand<F>::Kind::local) {
+    const Cost rest = Cost::of(FpTraits<F>::store) + (ws_->error_checks() ? Cost::of(Instr::fpchkerr) : Cost{});
+    ws_->charge_after_fpu(address_, rest);
+  } else {
+    ws_->charge(store_);
+  }
   value_ = e.value();
   return *this;
 }

@@ -3,6 +3,7 @@
 // of the instructions the compiler would emit (docs/cost-model.md). Costed arithmetic (costed.hpp)
 // and the maths library charge through it; the cycles land in the process and are spent on its
 // processor at the next point where time matters.
+#include <algorithm>
 #include <cstdint>
 
 #include "emulator/occam/process.hpp"
@@ -14,6 +15,9 @@ namespace t800emu::t800 {
 
 struct CompileOptions {
   bool error_checks = true;  // occam's default error mode: fpchkerr after each FP assignment
+  // The FPU finishes an arithmetic op while the integer unit issues the integer instructions
+  // after it (docs/cost-model.md, "FPU/CPU overlap"): a model, not sourced, so off by default.
+  bool fpu_overlap = false;
 };
 
 // What a sequence of instructions costs: its on-chip cycles, and the code bytes (prefixes
@@ -94,11 +98,17 @@ class Workspace {
   // Charge an instruction sequence. Charging a sequence at once is the same as charging its
   // instructions one by one: the external-memory fetch count carries its remainder across
   // charges, so it is the floor of all code bytes so far over 4 either way.
-  [[gnu::always_inline]] void charge(Cost c) {
-    std::uint64_t cycles = c.cycles();
-    if (*repeats_ == 0) [[unlikely]] memory_.use->add_code(c.code_bytes());
-    if (external_) [[unlikely]] cycles += external_cost(c);
-    process_->charge(cycles);
+  [[gnu::always_inline]] void charge(Cost c) { charge_less(c, 0); }
+  // FPU/CPU overlap (docs/cost-model.md): `integer` is integer-unit instructions (address loads)
+  // that follow the last FPU arithmetic op charged, `rest` what follows them (it begins with an
+  // FPU instruction, which waits for the FPU). Up to the FPU's remaining busy cycles of
+  // `integer` are hidden. Without the option (or without a busy FPU) it is charge(integer + rest).
+  [[gnu::always_inline]] void charge_after_fpu(Cost integer, Cost rest) {
+    charge_less(integer + rest, std::min<std::uint64_t>(fpu_busy_, integer.cycles()));
+  }
+  // The FPU arithmetic op `i` was just charged: it stays busy for its FPU cycles beyond issue.
+  [[gnu::always_inline]] void fpu_started(Instr i) {
+    if (options_.fpu_overlap) [[unlikely]] fpu_busy_ = fpu_busy_cycles(i);
   }
   // Charge one instruction; `operand` decides its pfix/nfix bytes (one cycle each).
   [[gnu::always_inline]] void op(Instr i, std::int64_t operand = 0) { charge(Cost::of(i, operand)); }
@@ -139,6 +149,14 @@ class Workspace {
   MemoryUse::ProcessPart* memory_use() const { return use_; }
 
  private:
+  // `c` less `hidden` cycles that ran under the FPU (no fewer than its on-chip cycles less them).
+  [[gnu::always_inline]] void charge_less(Cost c, std::uint64_t hidden) {
+    std::uint64_t cycles = c.cycles() - hidden;
+    if (*repeats_ == 0) [[unlikely]] memory_.use->add_code(c.code_bytes());
+    if (external_) [[unlikely]] cycles += external_cost(c);
+    process_->charge(cycles);
+    fpu_busy_ = 0;  // any other sequence ends the overlap: it may hold an FPU instruction
+  }
   // External memory (t800-timing.md §3, modelling suggestion L): each data word in an external
   // workspace and each 4-byte instruction fetch from external code costs the external cycle
   // minus the on-chip cycle.
@@ -160,6 +178,7 @@ class Workspace {
   bool external_;
   std::uint16_t next_slot_ = 0;
   std::uint32_t fetch_bytes_ = 0;
+  std::uint32_t fpu_busy_ = 0;  // the last FPU op's cycles left beyond its issue (overlap on)
 };
 
 // A routine's code is counted once on a processor, the first time it runs (docs/cost-model.md,

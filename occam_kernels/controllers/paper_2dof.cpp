@@ -102,6 +102,8 @@ std::vector<ParameterSpec> Paper2Dof::parameters() const {
       ParameterSpec::choice("parameters", {"VAL", "variables"}, "VAL",
                             "robot, load and gains as occam VALs (constants) or as variables"),
       ParameterSpec::choice("error.checks", {"on", "off"}, "on", "occam's default error mode: fpchkerr after each REAL assignment"),
+      ParameterSpec::choice("fpu.overlap", {"off", "on"}, "off",
+                            "integer instructions run while the FPU finishes an op (a model, not sourced: docs/cost-model.md)"),
   };
   const RobotParameters defaults;
   for (const auto& f : kRobotFields) {
@@ -124,6 +126,7 @@ ControllerOptions Paper2Dof::options(const program::ParameterValues& v) {
   o.trig = v.is("trig", "once") ? TrigPlacement::once : TrigPlacement::where_written;
   o.parameters_as_variables = v.is("parameters", "variables");
   o.compile.error_checks = v.is("error.checks", "on");
+  o.compile.fpu_overlap = v.is("fpu.overlap", "on");
   if (v.has("period.us")) o.period_s = static_cast<double>(v.count("period.us")) * 1e-6;
   return o;
 }

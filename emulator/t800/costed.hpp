@@ -388,12 +388,7 @@ template <class F>
     return *this;
   }
   // ldlp x may run while the FPU finishes; fpstnl waits for it (overlap model)
-  if (kind_ == Operand<F>::Kind::local) {
-    const Cost rest = Cost::of(FpTraits<F>::store) + (ws_->error_checks() ? Cost::of(Instr::fpchkerr) : Cost{});
-    ws_->charge_after_fpu(address_, rest);
-  } else {
-    ws_->charge(store_);
-  }
+  ws_->charge_after_fpu(store_, kind_ == Operand<F>::Kind::local ? address_.cycles() : 0);
   value_ = e.value();
   return *this;
 }

@@ -103,8 +103,10 @@ class Workspace {
   // that follow the last FPU arithmetic op charged, `rest` what follows them (it begins with an
   // FPU instruction, which waits for the FPU). Up to the FPU's remaining busy cycles of
   // `integer` are hidden. Without the option (or without a busy FPU) it is charge(integer + rest).
-  [[gnu::always_inline]] void charge_after_fpu(Cost integer, Cost rest) {
-    charge_less(integer + rest, std::min<std::uint64_t>(fpu_busy_, integer.cycles()));
+  [[gnu::always_inline]] void charge_after_fpu(Cost integer, Cost rest) { charge_after_fpu(integer + rest, integer.cycles()); }
+  // The same for a sequence `c` whose first `integer_cycles` are integer-unit instructions.
+  [[gnu::always_inline]] void charge_after_fpu(Cost c, std::uint64_t integer_cycles) {
+    charge_less(c, fpu_busy_ < integer_cycles ? fpu_busy_ : integer_cycles);
   }
   // The FPU arithmetic op `i` was just charged: it stays busy for its FPU cycles beyond issue.
   [[gnu::always_inline]] void fpu_started(Instr i) {

@@ -5,7 +5,7 @@ catch_discover_tests(host_tests TEST_PREFIX "host: ")  # so that ctest -R host r
 # The two ends of the host link as processes (docs/real-time.md), loopback only.
 add_executable(serve_fuzz serve_fuzz.cpp)
 target_link_libraries(serve_fuzz PRIVATE t800emu_host Boost::headers)
-foreach(case lockstep realtime python bad_peer interrupt)
+foreach(case lockstep realtime python bad_peer plant_quits interrupt)
   add_test(NAME cli.serve_plant_${case} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/serve_plant.sh $<TARGET_FILE:t800emu>
            ${PROJECT_SOURCE_DIR}/topologies ${PROJECT_SOURCE_DIR}/docs/examples/host/plant.py ${case})
 endforeach()

@@ -5,20 +5,11 @@
 set -u
 bin=$1 tops=$2 fuzz=$3 frames=$4
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/serve_fuzz.XXXXXX") || exit 70
-server=
-cleanup() { [ -n "$server" ] && kill "$server" 2>/dev/null; rm -rf "$tmp"; }
-trap cleanup EXIT
 fail() { echo "FAIL: $*"; tail -20 "$tmp/serve.err"; exit 1; }
 rss_kb() { sed -n 's/^VmRSS:[[:space:]]*\([0-9]*\) kB/\1/p' "/proc/$server/status"; }
+. "$(dirname "$0")/serve_lib.sh"
 
-"$bin" serve "$tops/single-host.top" --listen 127.0.0.1:0 --clients 0 --periods 1000 > "$tmp/serve.out" 2> "$tmp/serve.err" &
-server=$!
-i=0
-while ! grep -q "listening on" "$tmp/serve.err" 2>/dev/null; do
-  i=$((i + 1)); [ $i -gt 200 ] && fail "serve did not start"
-  sleep 0.05
-done
-port=$(sed -n 's/.*listening on 127\.0\.0\.1:\([0-9]*\).*/\1/p' "$tmp/serve.err")
+start_server "$tops/single-host.top" --clients 0 --periods 1000
 # The paper's controller (its hello names it paper-2dof): 8 sample values, 2 torques, 1 ms.
 "$fuzz" "$port" 2000 1 paper-2dof 8 2 1000000 || fail "warm-up"
 before=$(rss_kb)

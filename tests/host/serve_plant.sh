@@ -5,27 +5,13 @@
 #   realtime  1 ms periods for 2 s held to the host clock; the lag is logged
 #   python    the standard-library Python plant closes the loop with serve
 #   bad_peer  a peer that sends noise is refused and logged; the next client is served
+#   plant_quits  a plant that disconnects mid-run: logged, the report of the periods so far printed
 #   interrupt Ctrl-C stops a waiting server with exit 130
 set -u
 bin=$1 tops=$2 py=$3 case=$4
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/serve_plant.XXXXXX") || exit 70
-server=
-cleanup() { [ -n "$server" ] && kill "$server" 2>/dev/null; rm -rf "$tmp"; }
-trap cleanup EXIT
 fail() { echo "FAIL: $*"; echo "--- serve's log:"; cat "$tmp/serve.err"; exit 1; }
-
-# start_server ARGS...: serve on a free loopback port; sets $server and $port.
-start_server() {
-  "$bin" serve --listen 127.0.0.1:0 "$@" > "$tmp/serve.out" 2> "$tmp/serve.err" &
-  server=$!
-  i=0
-  while ! grep -q "listening on" "$tmp/serve.err" 2>/dev/null; do
-    i=$((i + 1)); [ $i -gt 200 ] && fail "serve did not start listening"
-    kill -0 "$server" 2>/dev/null || fail "serve exited before listening"
-    sleep 0.05
-  done
-  port=$(sed -n 's/.*listening on 127\.0\.0\.1:\([0-9]*\).*/\1/p' "$tmp/serve.err")
-}
+. "$(dirname "$0")/serve_lib.sh"
 wait_server() {  # wait_server CODE
   wait "$server"; code=$?; server=
   [ "$code" -eq "$1" ] || fail "serve exited $code, expected $1"
@@ -63,6 +49,31 @@ case $case in
     grep -q "refused: frame length 2147483647" "$tmp/serve.err" || fail "the noise was not logged"
     grep -q "run complete, 50 periods" "$tmp/serve.err" || fail "the next client was not served"
     grep -q "frame length 2147483647" "$tmp/noise.out" || fail "the noisy peer got no error frame: $(cat "$tmp/noise.out")"
+    ;;
+  plant_quits)
+    # A plant that answers five requests, then goes away: the run's report of its periods so far.
+    start_server "$tops/single-host.top" --periods 50
+    python3 - "$port" <<'PY' || fail "the quitting plant could not run"
+import socket, struct, sys
+s = socket.create_connection(("127.0.0.1", int(sys.argv[1])))
+def frame():
+    n = struct.unpack("<I", s.recv(4, socket.MSG_WAITALL))[0]
+    return s.recv(n, socket.MSG_WAITALL)
+hello = frame()
+body = bytearray(hello[1:]); body[2] = 1          # the same hello, as the plant
+s.sendall(struct.pack("<IB", len(body) + 1, 1) + bytes(body))
+answered = 0
+while answered < 5:
+    f = frame()
+    if f[0] == 2:                                  # a request: period k's sample
+        k = struct.unpack_from("<Q", f, 1)[0]
+        s.sendall(struct.pack("<IBQH8d", 1 + 8 + 2 + 64, 3, k, 8, 0.3, 0.6, 0.3, 0.6, 0, 0, 0, 0))
+        answered += 1
+s.close()
+PY
+    wait_server 0
+    grep -q "run failed: .*the peer closed the connection" "$tmp/serve.err" || fail "the disconnect was not logged"
+    grep -Eq "the run ended after [0-9]+ of 50 periods" "$tmp/serve.out" || fail "no report of the periods so far: $(cat "$tmp/serve.out")"
     ;;
   interrupt)
     start_server "$tops/single-host.top" --clients 0

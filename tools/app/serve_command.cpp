@@ -14,6 +14,12 @@ namespace {
 
 void log(const std::string& line) { fmt::print(stderr, "t800emu: serve: {}\n", line); }
 
+void print_report(const report::RunSummary& summary, bool json) {
+  const std::string text = json ? report::format_json(summary, report::Detail::full) : report::format_text(summary, report::Detail::full);
+  std::fwrite(text.data(), 1, text.size(), stdout);
+  std::fflush(stdout);
+}
+
 // One client's run, to its report or its failure; false when it failed. The hellos are
 // exchanged before the session is built, so a peer that is not a plant for this run costs no
 // emulation.
@@ -56,9 +62,7 @@ bool serve_client(const session::Registry& registry, session::Scenario scenario,
     } else {
       summary = run.finish();
     }
-    const std::string text = options.json ? report::format_json(summary, report::Detail::full) : report::format_text(summary, report::Detail::full);
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    std::fflush(stdout);
+    print_report(summary, options.json);
     const host::Pacer& pacer = host_plant->remote().pacer();
     if (pacer.pacing() == host::Pacing::realtime) {
       log(fmt::format("{}: realtime: {} periods, lag behind the host clock p50 {} us, p99 {} us, max {} us; {} overrun{} (lag > one period)",
@@ -75,6 +79,12 @@ bool serve_client(const session::Registry& registry, session::Scenario scenario,
     while (!why.empty() && why.back() == '\n') why.remove_suffix(1);
     if (host_plant != nullptr) host_plant->remote().fail(host::ErrorCode::failed, std::string(why));
     log(fmt::format("{}: run failed: {}", peer, why));
+    // The periods done before the fault keep their report, marked with why the run ended.
+    if (session) {
+      report::RunSummary summary = session->summary_so_far();
+      summary.warnings.push_back(fmt::format("the run ended after {} of {} periods: {}", summary.periods, session->periods(), why));
+      print_report(summary, options.json);
+    }
     return false;
   }
 }

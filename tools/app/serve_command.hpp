@@ -25,8 +25,8 @@ struct ServeOptions {
   std::chrono::milliseconds accept_poll{200};  // how often the stop flag is looked at while waiting
 };
 
-// Serves runs of `scenario` one client at a time: each completed run's report on stdout, a log
-// on stderr. Returns the exit code: 0 when the clients asked for were served (a faulty client is
+// Serves runs of `scenario` one client at a time: each run's report on stdout (a run a faulty
+// plant ended: the report of its periods so far, with a warning saying why), a log on stderr. Returns the exit code: 0 when the clients asked for were served (a faulty client is
 // logged and the next awaited), 1 with stop_on_fault after a failed run, 2 if it cannot listen,
 // 130 when `stop` was set (Ctrl-C) — a run in progress is then ended with an error frame to its
 // plant and its report up to the stop printed, marked as stopped.

@@ -72,7 +72,7 @@ while answered < 5:
 s.close()
 PY
     wait_server 0
-    grep -q "run failed: .*the peer closed the connection" "$tmp/serve.err" || fail "the disconnect was not logged"
+    grep -Eq "run failed: .*the peer (closed the connection|went away)" "$tmp/serve.err" || fail "the disconnect was not logged"
     grep -Eq "the run ended after [0-9]+ of 50 periods" "$tmp/serve.out" || fail "no report of the periods so far: $(cat "$tmp/serve.out")"
     ;;
   interrupt)

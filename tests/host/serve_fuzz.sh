@@ -9,6 +9,10 @@ fail() { echo "FAIL: $*"; tail -20 "$tmp/serve.err"; exit 1; }
 rss_kb() { sed -n 's/^VmRSS:[[:space:]]*\([0-9]*\) kB/\1/p' "/proc/$server/status"; }
 . "$(dirname "$0")/serve_lib.sh"
 
+# Under AddressSanitizer freed memory waits in a quarantine (256 MB by default), which would
+# read as growth: keep it small, so resident memory measures what the server keeps.
+ASAN_OPTIONS="${ASAN_OPTIONS:-}:quarantine_size_mb=1:thread_local_quarantine_size_kb=64"
+export ASAN_OPTIONS
 start_server "$tops/single-host.top" --clients 0 --periods 1000
 # The paper's controller (its hello names it paper-2dof): 8 sample values, 2 torques, 1 ms.
 "$fuzz" "$port" 2000 1 paper-2dof 8 2 1000000 || fail "warm-up"

@@ -73,8 +73,15 @@ cli_test(brief 0 -o "^processors: 1, busiest cpu busy" -- ${T800EMU_BIN} --perio
 # sees none (cli_tests).
 find_program(SCRIPT_COMMAND script)
 if(SCRIPT_COMMAND)
-  cli_test(progress_on_a_terminal 0 -o "t800emu: [0-9]+/15000 periods \\([0-9]+%\\), [0-9]+ periods/s, [0-9]+ s left"
-           -- ${SCRIPT_COMMAND} -qec "${T800EMU_BIN} run ${PROJECT_SOURCE_DIR}/topologies/farm7.top --periods 15000 --brief" /dev/null)
+  # The line first shows after a second: enough periods to run for several (a sanitized build
+  # runs about 50 times slower).
+  if(T800EMU_SANITIZE)
+    set(progress_periods 1500)
+  else()
+    set(progress_periods 15000)
+  endif()
+  cli_test(progress_on_a_terminal 0 -o "t800emu: [0-9]+/${progress_periods} periods \\([0-9]+%\\), [0-9]+ periods/s, [0-9]+ s left"
+           -- ${SCRIPT_COMMAND} -qec "${T800EMU_BIN} run ${PROJECT_SOURCE_DIR}/topologies/farm7.top --periods ${progress_periods} --brief" /dev/null)
 endif()
 
 # emulation errors: exit 1 (the time bound ends a 1000-period run after 0.5 ms emulated)

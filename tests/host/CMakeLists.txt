@@ -12,3 +12,9 @@ endforeach()
 add_test(NAME host.serve_fuzz COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/serve_fuzz.sh $<TARGET_FILE:t800emu>
          ${PROJECT_SOURCE_DIR}/topologies $<TARGET_FILE:serve_fuzz> 100000)
 set_tests_properties(host.serve_fuzz PROPERTIES TIMEOUT 600)
+# Real-time pacing and the server's resident memory are measured while they run: alone, not
+# beside another test on the CI's two cores (the test presets run two at once).
+foreach(case lockstep realtime python bad_peer plant_quits interrupt)
+  set_tests_properties(cli.serve_plant_${case} PROPERTIES RUN_SERIAL TRUE)
+endforeach()
+set_tests_properties(host.serve_fuzz PROPERTIES RUN_SERIAL TRUE)

@@ -33,6 +33,19 @@ foreach(program commstime sieve sort_pump ring)
            COMMAND ${EXPECT_CHECK} 0 "" ${T800EMU_BIN} check ${CMAKE_CURRENT_SOURCE_DIR}/good/${program}.occ)
 endforeach()
 
+# The programs t800emu ships (occam_kernels/occam) check clean; the controller is the occam of
+# the C++ transliteration (constants, declaration order, expressions: the script's docstring),
+# and its sample file is what its generator writes. What they print is tests/occam2/run/.
+set(SHIPPED_DIR ${PROJECT_SOURCE_DIR}/occam_kernels/occam)
+foreach(program commstime sieve sort_pump ring controller_2dof)
+  add_test(NAME occam2.shipped.${program}
+           COMMAND ${EXPECT_CHECK} 0 "" ${T800EMU_BIN} check ${SHIPPED_DIR}/${program}.occ)
+endforeach()
+add_test(NAME occam2.shipped.controller_is_the_cpp COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check-controller-occam.py)
+add_test(NAME occam2.shipped.controller_samples
+         COMMAND sh -c "python3 \"$1\" | cmp - \"$2\"" sh ${PROJECT_SOURCE_DIR}/tools/make-controller-samples.py
+                 ${SHIPPED_DIR}/controller_2dof.samples)
+
 # The command line: a missing file, a folder, no file, two files.
 add_test(NAME occam2.cli.missing_file
          COMMAND ${EXPECT_CHECK} 2 "^${BAD_DIR}/no_such\\.occ: error: cannot open file: No such file or directory$"

@@ -39,6 +39,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(emulator)
 add_subdirectory(occam_kernels)
+add_subdirectory(emulator/occam2run)  # above the kernels: it calls their maths library
 add_subdirectory(tools)
 include(cmake/package.cmake)  # cmake --install; find_package(t800emu CONFIG) (docs/kernels.md)
 

@@ -9,8 +9,9 @@ add_library(t800emu_app STATIC ${CMAKE_CURRENT_BINARY_DIR}/default_topology.cpp 
                                app/progress.cpp app/pictures.cpp
                                app/number_text.cpp app/eval_command.cpp app/call_command.cpp
                                app/plan_command.cpp app/plan_output.cpp app/case_pool.cpp app/mpi_world.cpp
-                               app/host_plant.cpp app/serve_command.cpp app/check_command.cpp)
-target_link_libraries(t800emu_app PUBLIC t800emu_kernels t800emu_session t800emu_trace t800emu_picture t800emu_plan t800emu_host t800emu_occam2)
+                               app/host_plant.cpp app/serve_command.cpp app/check_command.cpp
+                               app/occam_run_command.cpp)
+target_link_libraries(t800emu_app PUBLIC t800emu_kernels t800emu_session t800emu_trace t800emu_picture t800emu_plan t800emu_host t800emu_occam2 t800emu_occam2run)
 # `mpirun -n N t800emu plan` splits a sweep across ranks (docs/planning.md); without MPI the
 # build works and refuses such a launch.
 find_package(MPI COMPONENTS CXX)

@@ -39,6 +39,7 @@
 #include "tools/app/atomic_file.hpp"
 #include "tools/app/call_command.hpp"
 #include "tools/app/check_command.hpp"
+#include "tools/app/occam_run_command.hpp"
 #include "tools/app/default_topology.hpp"
 #include "tools/app/eval_command.hpp"
 #include "tools/app/period_csv.hpp"
@@ -74,6 +75,8 @@ const char* kUsage = R"(usage: t800emu [run] [TOPOLOGY] [options]
        t800emu serve [TOPOLOGY] --listen [ADDRESS:]PORT [--pacing lockstep|realtime] [--clients N]
        t800emu plant [TOPOLOGY] --connect ADDRESS:PORT
        t800emu check FILE.occ
+       t800emu run FILE.occ [--priority low|high] [--speed MHZ] [--memory onchip|external] [--wait N]
+                            [--max-time S] [--report FILE]
        t800emu --help | --version
 
 With no topology, runs the embedded default: the paper's case study (topologies/single.top),
@@ -99,6 +102,8 @@ the 2-DOF inverse-dynamics controller on one T800-20 with on-chip RAM, 1 ms peri
   plant          run the topology's robot simulator against a serving emulator
   check FILE.occ parse and check an occam 2 program: silent and exit 0 when it is correct,
                  else file:line:column: error: ... and exit 2 (docs/occam.md)
+  run FILE.occ   run an occam 2 program's last PROC on one T800: its screen on stdout, its
+                 keyboard from stdin, the summary on stderr (docs/occam.md, "Running")
 
 Any parameter of the program or its controller (t800emu kernels lists them) can be set with
 --param NAME=VALUE, as a topology's PARAM line would; the command line wins.
@@ -398,6 +403,8 @@ int host_command(const std::string& command, const po::variables_map& vm, const 
 int main(int argc, char** argv) {
   // `check` has its own arguments (docs/occam.md); it takes none of the emulation options.
   if (argc >= 2 && std::string_view(argv[1]) == "check") return app::check_command(argc - 2, argv + 2);
+  // `run FILE.occ` runs an occam 2 program, with its own options (docs/occam.md, "Running").
+  if (argc >= 3 && std::string_view(argv[1]) == "run" && app::is_occam_file(argv[2])) return app::occam_run_command(argc - 2, argv + 2);
   po::options_description opts("Options");
   opts.add_options()
       ("help,h", "show this help")

@@ -26,12 +26,18 @@ sim::Task Par::run(Process& parent) {
   Join join{&parent, branches_.size()};
   if (branches_.empty()) co_return;
   parent.charge(Operation::par_start);
-  for (std::size_t i = 1; i < branches_.size(); ++i) {
+  // PRI PAR at low priority: the first branch is a new high-priority process, and the parent
+  // runs the second itself (at high priority the PRI changes nothing).
+  const bool high_first = priority_first_ && parent.priority() == Priority::low && branches_.size() > 1;
+  const std::size_t own = high_first ? 1 : 0;
+  for (std::size_t i = 0; i < branches_.size(); ++i) {
+    if (i == own) continue;
     parent.charge(Operation::start_process);
-    Process& child = parent.where().create(BranchName{&parent, &name_, static_cast<std::uint32_t>(i)}, parent.priority());
+    const Priority pri = high_first && i == 0 ? Priority::high : parent.priority();
+    Process& child = parent.where().create(BranchName{&parent, &name_, static_cast<std::uint32_t>(i)}, pri);
     parent.where().start(child, branch_body(child, branches_[i], join));
   }
-  co_await branches_[0](parent);
+  co_await branches_[own](parent);
   parent.charge(Operation::end_process);
   co_await parent.spend();
   if (--join.remaining == 0) co_return;

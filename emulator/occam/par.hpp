@@ -19,6 +19,11 @@ class Par {
     branches_.push_back(std::move(b));
     return *this;
   }
+  // PRI PAR: the first branch runs at high priority.
+  Par& priority_first() {
+    priority_first_ = true;
+    return *this;
+  }
   sim::Task run(Process& parent);
 
  private:
@@ -26,6 +31,7 @@ class Par {
   // Most PARs have a few branches: they live in the Par itself, which is often made anew at
   // every pass of a loop.
   boost::container::small_vector<Branch, 4> branches_;
+  bool priority_first_ = false;
 };
 
 }  // namespace t800emu::occam

@@ -9,6 +9,7 @@
 // by names declared together (`INT a, b:`, `VAL INT x, y`) is a shared_ptr.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -94,6 +95,10 @@ struct Decl {
   const types::Protocol* protocol = nullptr;  // Protocol, Tag: the protocol
   Signature signature;                        // Proc, Function, Predefined
   int depth = 0;                              // scope depth of the declaration
+  // the interpreter's layout pass (emulator/occam2run/layout.cpp)
+  int unit_depth = -1;     // the nesting depth of the workspace (activation) it lives in
+  int cell = -1;           // its cell in that activation
+  std::size_t offset = 0;  // its storage there, in bytes
 };
 using DeclPtr = std::unique_ptr<Decl>;
 
@@ -232,6 +237,8 @@ struct Process {
   std::string name;                        // Call
   // checker
   const Decl* callee = nullptr;            // Call
+  // the interpreter's layout pass: whether it may wait (communicate, use a timer, PAR, ALT, STOP)
+  bool waits = true;
   int tag_index = -1;                      // Output of a tagged protocol: the tag (items[0])
 };
 

@@ -246,8 +246,10 @@ inline std::size_t case_tests(Cost& cost, const Word& s, const std::vector<Selec
   return above ? case_tests(cost, s, sel, mid + 1, high, none) : case_tests(cost, s, sel, low, mid, none);
 }
 
-inline std::size_t case_of(Workspace& ws, const Word& selector,
-                           std::initializer_list<std::initializer_list<std::int32_t>> branches, bool has_else) {
+// `branches`: a list of lists of selection values (initializer lists, or vectors from the occam
+// interpreter).
+template <class Branches>
+std::size_t case_of(Workspace& ws, const Word& selector, const Branches& branches, bool has_else) {
   check(selector);
   std::vector<Selection> sel;
   std::size_t b = 0;
@@ -269,7 +271,7 @@ inline std::size_t case_of(Workspace& ws, const Word& selector,
     cost += selector.load() + Cost::of(Instr::stl, t);
     s = Word::local(ws, selector.value(), t, selector.type());
   }
-  const std::size_t none = branches.size();
+  const std::size_t none = b;
   const std::size_t chosen = case_tests(cost, s, sel, 0, sel.size() - 1, none);
   if (chosen == none && !has_else) throw RunTimeError("CASE: no selection matches and no ELSE");
   ws.charge(cost + Cost::of(Instr::j));  // the branch's closing j

@@ -29,6 +29,8 @@ enum class Instr : std::uint8_t {
   fpchkerr, fpentry,
   // selector-sequence ops (ldc n; fpentry): listed op time only, fpentry added by the encoder
   fpuabs, fpur32tor64, fpur64tor32, fpumulby2, fpudivby2,
+  // block move (§2b): 2w+8, w words; the base row is w = 0, the 2w added by the caller
+  move_base,
   count
 };
 
@@ -164,6 +166,7 @@ inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> k
     {"fpur64tor32", 6, 0, 0, "T4NB §4 (selector op)", 'M'},
     {"fpumulby2", 6, 0, 0, "T4NB §4 (selector op)", 'M'},
     {"fpudivby2", 6, 0, 0, "T4NB §4 (selector op)", 'M'},
+    {"move (w = 0)", 9, 2, 0, "T4NB 2w+8 (t800-timing.md §2b) + pfix; the 2w and the words' memory added per move", 'M'},
 }};
 
 constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std::size_t>(i)]; }
@@ -171,7 +174,7 @@ constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std:
 // The table is indexed by Instr: a row out of place would price another instruction.
 static_assert(info(Instr::testerr).name == "testerr" && info(Instr::outword_link).name == "outword (link channel)" && info(Instr::bsub).name == "bsub" &&
               info(Instr::lend_exit).name == "lend (exits)" && info(Instr::fpldnlsn).name == "fpldnlsn" &&
-              info(Instr::fpudivby2).name == "fpudivby2" && info(Instr::norm_zero).name == "norm (A = B = 0)");
+              info(Instr::fpudivby2).name == "fpudivby2" && info(Instr::move_base).name == "move (w = 0)" && info(Instr::norm_zero).name == "norm (A = B = 0)");
 
 // The operand-dependent part of the double-length shifts and of norm (t800-timing.md §2b,
 // [T4NB]), added to their rows' base (n = 0) with Workspace::op_plus. lshl/lshr take n+3 cycles

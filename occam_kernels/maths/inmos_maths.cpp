@@ -168,6 +168,9 @@ void pass_expression(Workspace& caller) {
 
 }  // namespace
 
+Fp<float> SIN_body(Workspace& caller, float x) { return sin_body(caller, x); }
+Fp<float> COS_body(Workspace& caller, float x) { return cos_body(caller, x); }
+
 Fp<float> SIN(Workspace& caller, const Real32& x) {
   caller.op(Instr::ldl, x.slot());
   return sin_body(caller, x.value());

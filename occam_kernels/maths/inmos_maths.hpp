@@ -27,6 +27,13 @@ Fp<double> DCOS(Workspace& caller, const Real64& x);
 Fp<double> DSIN(Workspace& caller, Fp<double> x);
 Fp<double> DCOS(Workspace& caller, Fp<double> x);
 
+// The routines once their argument is passed (`ldl x` or a temporary for REAL32, its address
+// for REAL64): what the occam interpreter calls after passing the argument its own way.
+Fp<float> SIN_body(Workspace& caller, float x);
+Fp<float> COS_body(Workspace& caller, float x);
+Fp<double> DSIN_body(Workspace& caller, double x);
+Fp<double> DCOS_body(Workspace& caller, double x);
+
 // COS and SIN in a kernel's own precision: the REAL32 library's, or DCOS and DSIN for REAL64.
 template <class F, class X>
 Fp<F> cos_of(Workspace& caller, const X& x) {

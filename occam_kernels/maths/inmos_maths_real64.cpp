@@ -225,6 +225,9 @@ void pass_expression(Workspace& caller) {
 
 }  // namespace
 
+Fp<double> DSIN_body(Workspace& caller, double x) { return dsin_body(caller, x); }
+Fp<double> DCOS_body(Workspace& caller, double x) { return dcos_body(caller, x); }
+
 Fp<double> DSIN(Workspace& caller, const Real64& x) {
   caller.op(Instr::ldlp, x.slot());
   return dsin_body(caller, x.value());

@@ -64,3 +64,38 @@ add_test(NAME occam2.cli.driver_rejects_stdout COMMAND ${EXPECT_CHECK} 0 "" sh -
 add_test(NAME occam2.cli.driver_rejects_unmatched COMMAND ${EXPECT_CHECK} 2 "^right$" sh -c "echo wrong >&2; exit 2")
 set_tests_properties(occam2.cli.driver_rejects_other_code occam2.cli.driver_rejects_stdout occam2.cli.driver_rejects_unmatched
                      PROPERTIES WILL_FAIL TRUE)
+
+# Running occam (t800emu run FILE.occ, docs/occam.md "Running"): the shipped programs' output,
+# computed independently (tests/occam2/run/README.md), and the failures a program can end in.
+set(RUN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/run)
+set(RUN_PROGRAM sh ${RUN_DIR}/run_program.sh ${T800EMU_BIN})
+set(EXPECT_EXIT sh ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.sh)
+foreach(program sieve sort_pump ring)
+  add_test(NAME occam2.run.${program} COMMAND ${RUN_PROGRAM} ${SHIPPED_DIR}/${program}.occ ${RUN_DIR}/${program}.expected)
+endforeach()
+add_test(NAME occam2.run.commstime COMMAND ${RUN_PROGRAM} ${SHIPPED_DIR}/commstime.occ ${RUN_DIR}/commstime.regex)
+add_test(NAME occam2.run.controller_2dof
+         COMMAND ${RUN_PROGRAM} ${SHIPPED_DIR}/controller_2dof.occ ${RUN_DIR}/controller_2dof.regex
+                 ${SHIPPED_DIR}/controller_2dof.samples --priority high)
+# COMMSTIME's SEQ delta costs what the C++ transliteration's does (docs/examples/commstime, an
+# independent path through the kernel SDK: 13.250 us an iteration at 20 MHz): within 1 %.
+add_test(NAME occam2.run.commstime_as_cpp
+         COMMAND sh -c "\"$0\" run \"$1\" --priority high </dev/null | awk '/SEQ delta/ { t = $4 / 10000; ok = t > 13.1175 && t < 13.3825 } END { exit ok ? 0 : 1 }'"
+                 ${T800EMU_BIN} ${SHIPPED_DIR}/commstime.occ)
+add_test(NAME occam2.run.deadlock
+         COMMAND ${EXPECT_EXIT} 1 -e "^  deadlock\\.par@5.1. \\(PROC deadlock, .*deadlock\\.occ:10:7\\): input from channel b$"
+                 -- ${T800EMU_BIN} run ${RUN_DIR}/deadlock.occ)
+add_test(NAME occam2.run.subscript
+         COMMAND ${EXPECT_EXIT} 1 -e "^t800emu: .*subscript\\.occ:7:5: run-time error: subscript out of range$"
+                 -- ${T800EMU_BIN} run ${RUN_DIR}/subscript.occ)
+add_test(NAME occam2.run.stop
+         COMMAND ${EXPECT_EXIT} 1 -e "^t800emu: .*stop\\.occ:5:5: run-time error: STOP$" -- ${T800EMU_BIN} run ${RUN_DIR}/stop.occ)
+add_test(NAME occam2.run.overflow
+         COMMAND ${EXPECT_EXIT} 1 -e "^t800emu: .*overflow\\.occ:7:5: run-time error: INT arithmetic overflow$"
+                 -- ${T800EMU_BIN} run ${RUN_DIR}/overflow.occ)
+add_test(NAME occam2.run.wrong_entry
+         COMMAND ${EXPECT_CHECK} 2 "^.*wrong_entry\\.occ:2:1: error: PROC main is the program's entry .*expected its parameters to be \\(CHAN OF BYTE keyboard, screen, error\\)$"
+                 ${T800EMU_BIN} run ${RUN_DIR}/wrong_entry.occ)
+add_test(NAME occam2.run.bad_option
+         COMMAND ${EXPECT_CHECK} 2 "^t800emu: error: --priority 'middle': expected low or high$"
+                 ${T800EMU_BIN} run ${SHIPPED_DIR}/sieve.occ --priority middle)

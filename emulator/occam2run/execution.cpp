@@ -1,0 +1,815 @@
+#include "emulator/occam2run/execution.hpp"
+
+#include <string>
+
+#include <fmt/format.h>
+
+#include "emulator/occam/alt.hpp"
+#include "emulator/occam/par.hpp"
+#include "emulator/occam/timer.hpp"
+#include "emulator/t800/control_flow.hpp"
+#include "emulator/t800/costed_array.hpp"
+
+namespace t800emu::occam2run {
+
+using namespace occam2;
+using t800::Cond;
+using t800::Cost;
+using t800::Instr;
+using t800::Word;
+using types::Prim;
+
+namespace {
+
+void run_statement(Ctx& cx, Activation& a, const Process& p);
+
+// A PROC defined in the same file lies within a few hundred bytes of its call: one pfix
+// (docs/cost-model.md, "PROC calls").
+constexpr std::int64_t kProcCallOffset = 0x40;
+
+[[noreturn]] void rethrow_at(Ctx& cx, Position at, const std::exception& e) {
+  std::string what = e.what();
+  const std::string prefix = "occam run-time error: ";
+  if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+  throw RunError(fmt::format("{}: run-time error: {}", cx.files.where(at), what));
+}
+
+// Runs f, turning the kernel SDK's run-time errors into errors at `at`.
+template <class F>
+void at_statement(Ctx& cx, Position at, F&& f) {
+  try {
+    f();
+  } catch (const t800::RunTimeError& e) {
+    rethrow_at(cx, at, e);
+  }
+}
+
+// ------------------------------------------------------------------------------- declarations
+
+struct Mark {
+  std::uint16_t words;
+  std::size_t channels;
+};
+Mark mark(Ctx& cx, Activation& a) { return {cx.ws.size_words(), a.channels.size()}; }
+void release(Ctx& cx, Activation& a, Mark m) {
+  cx.ws.release(m.words);
+  a.channels.resize(m.channels);
+}
+
+std::size_t product(const types::Type& t) {
+  std::size_t n = 1;
+  for (std::int64_t d : t.dims) n *= d > 0 ? static_cast<std::size_t>(d) : 1;
+  return n;
+}
+
+void declare_variable(Ctx& cx, Activation& a, const Decl& d, const Spec* spec) {
+  Cell& c = a.cell(d.cell);
+  c.data = a.storage(d.offset);
+  c.dims.assign(d.type.dims.begin(), d.type.dims.end());
+  c.reach = Reach::local;
+  const std::size_t bytes = element_bytes(d.type.prim) * product(d.type);
+  c.in_workspace = !d.type.is_array() || bytes <= t800::kMaxWorkspaceArrayBytes;
+  c.slot = cx.ws.allocate(Layout::words(d, spec));
+  if (d.kind == DeclKind::Channel) {
+    const std::size_t n = product(d.type);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::string name = d.type.is_array() ? fmt::format("{}[{}]", d.name, i) : d.name;
+      a.channels.push_back(std::make_unique<ByteChannel>(std::move(name), 8));
+      ByteChannel* ch = a.channels.back().get();
+      std::memcpy(c.data + i * 8, &ch, sizeof ch);
+    }
+  } else {
+    std::memset(c.data, 0, std::max<std::size_t>(bytes, 8));
+  }
+}
+
+void declare(Ctx& cx, Activation& a, const Spec& s) {
+  switch (s.kind) {
+    case SpecKind::Declaration:
+      for (const auto& d : s.names) declare_variable(cx, a, *d, &s);
+      return;
+    case SpecKind::Abbreviation:
+    case SpecKind::Retypes: {
+      const Decl& d = *s.names[0];
+      Cell& c = a.cell(d.cell);
+      const bool is_val = d.kind == DeclKind::ValAbbreviation || s.is_val;
+      if (is_val && is_constant(*s.value)) {
+        // folded: a constant in the code
+        c.data = a.storage(d.offset);
+        eval_bytes(cx, a, *s.value, c.data);
+        c.dims.assign(s.value->type.dims.begin(), s.value->type.dims.end());
+        c.reach = Reach::constant;
+        return;
+      }
+      if (is_val && d.type.is_array() && s.value->kind != ExprKind::Name && s.value->kind != ExprKind::Subscript &&
+          s.value->kind != ExprKind::Slice) {
+        // an array value that is not a variable (a table of variables): computed into its own storage
+        c.data = a.storage(d.offset);
+        eval_bytes(cx, a, *s.value, c.data);
+        c.dims.assign(s.value->type.dims.begin(), s.value->type.dims.end());
+        c.reach = Reach::local;
+        c.in_workspace = false;
+        c.slot = cx.ws.allocate(1);
+        return;
+      }
+      const ExprKind k = s.value->kind;
+      const bool variable = k == ExprKind::Name || k == ExprKind::Subscript || k == ExprKind::Slice;
+      if (is_val && !variable && !d.type.is_array()) {
+        // VAL T x IS e: e's value in a new local (occ21 copies it)
+        c.data = a.storage(d.offset);
+        c.dims.clear();
+        c.reach = Reach::local;
+        c.slot = cx.ws.allocate(Layout::words(d, &s));
+        std::vector<std::byte> tmp(16);
+        eval_bytes(cx, a, *s.value, tmp.data());
+        std::memcpy(c.data, tmp.data(), element_bytes(d.type.prim));
+        cx.ws.charge(Cost::of(Instr::stl, c.slot));
+        return;
+      }
+      const Loc l = locate(cx, a, *s.value);
+      c.data = l.data;
+      if (d.type.is_array() && s.kind == SpecKind::Retypes) {
+        // the same bytes seen as another array: its dimensions from the declared type, an open
+        // one from the byte count
+        c.dims.assign(d.type.dims.begin(), d.type.dims.end());
+        if (!c.dims.empty() && c.dims.front() < 0) {
+          std::size_t inner = element_bytes(d.type.prim);
+          for (std::size_t i = 1; i < c.dims.size(); ++i) inner *= static_cast<std::size_t>(c.dims[i]);
+          c.dims.front() = static_cast<std::int64_t>(l.bytes() / inner);
+        }
+      } else {
+        c.dims.assign(l.dims.begin(), l.dims.end());
+      }
+      if (l.kind == Loc::Kind::local || l.kind == Loc::Kind::constant || l.kind == Loc::Kind::pointer) {
+        // a name for the same variable: no code
+        c.slot = l.slot;
+        c.in_workspace = l.in_workspace;
+        c.reach = l.kind == Loc::Kind::local ? Reach::local : l.kind == Loc::Kind::pointer ? Reach::pointer : Reach::constant;
+        return;
+      }
+      // an element or slice: its address in a new slot (`...; stl y`)
+      c.slot = cx.ws.allocate(1);
+      c.reach = Reach::pointer;
+      c.in_workspace = false;
+      cx.ws.charge(l.base() + Cost::of(Instr::stl, c.slot));
+      return;
+    }
+    case SpecKind::Protocol:
+    case SpecKind::Proc:
+    case SpecKind::Function: return;  // no code where they are defined
+  }
+}
+
+void declare_all(Ctx& cx, Activation& a, const std::vector<SpecPtr>& specs) {
+  for (const auto& s : specs) declare(cx, a, *s);
+}
+
+// -------------------------------------------------------------------------------- channels
+
+ByteChannel& channel_of(Ctx& cx, Activation& a, const Expr& e, Loc* where = nullptr) {
+  const Loc l = locate(cx, a, e);
+  if (l.kind == Loc::Kind::code) cx.ws.charge(l.address);  // a channel array's element: its address
+  if (where != nullptr) *where = l;
+  ByteChannel* ch = nullptr;
+  std::memcpy(&ch, l.data, sizeof ch);
+  return *ch;
+}
+
+// The bytes one item of a protocol takes (its type's size).
+std::uint32_t item_bytes(const types::Type& t) {
+  std::size_t n = element_bytes(t.prim);
+  for (std::int64_t d : t.dims) n *= static_cast<std::size_t>(std::max<std::int64_t>(d, 0));
+  return static_cast<std::uint32_t>(n);
+}
+
+// One output item: a variable is sent from where it is (`ldlp x` is part of the output's
+// sequence); any other expression is computed into a temporary first.
+const std::byte* output_source(Ctx& cx, Activation& a, const Expr& e, std::uint32_t& bytes) {
+  if (e.kind == ExprKind::Name || e.kind == ExprKind::Subscript || e.kind == ExprKind::Slice) {
+    const Loc l = locate(cx, a, e);
+    if (l.kind == Loc::Kind::code) cx.ws.charge(l.address);
+    bytes = l.is_array() ? static_cast<std::uint32_t>(l.bytes()) : static_cast<std::uint32_t>(element_bytes(l.prim));
+    return l.data;
+  }
+  std::size_t n = element_bytes(e.type.prim);
+  for (std::int64_t d : e.type.dims) n *= static_cast<std::size_t>(std::max<std::int64_t>(d, 0));
+  auto& temp = a.temporaries.emplace_back(std::max<std::size_t>(n, 8));
+  eval_bytes(cx, a, e, temp.data());
+  bytes = static_cast<std::uint32_t>(n);
+  return temp.data();
+}
+
+sim::Task output(Ctx& cx, Activation& a, const Process& p) {
+  cx.at(p.pos);
+  ByteChannel& ch = channel_of(cx, a, *p.channel);
+  for (std::size_t i = 0; i < p.items.size(); ++i) {
+    const IoItem& item = p.items[i];
+    if (i == 0 && p.tag_index >= 0) {
+      const auto tag = static_cast<std::uint8_t>(p.tag_index);  // a tagged protocol's tag: one byte
+      co_await ch.out(cx.proc, &tag, 1);
+      continue;
+    }
+    std::uint32_t bytes = 0;
+    const std::byte* src = nullptr;
+    at_statement(cx, p.pos, [&] { src = output_source(cx, a, *item.value, bytes); });
+    if (item.array) {
+      // count :: array: the count, then count elements
+      const std::int32_t count = read_word(src, item.value->type.prim);
+      const std::int32_t count_copy = count;
+      co_await ch.out(cx.proc, &count_copy, bytes);
+      Loc arr;
+      at_statement(cx, p.pos, [&] {
+        arr = locate(cx, a, *item.array);
+        if (count < 0 || count > arr.dims.front()) throw t800::RunTimeError("counted array output longer than its array");
+      });
+      std::size_t inner = element_bytes(arr.prim);
+      for (std::size_t d = 1; d < arr.dims.size(); ++d) inner *= static_cast<std::size_t>(arr.dims[d]);
+      if (count > 0) co_await ch.out(cx.proc, arr.data, static_cast<std::uint32_t>(inner * static_cast<std::size_t>(count)));
+      continue;
+    }
+    co_await ch.out(cx.proc, src, bytes);
+  }
+  a.temporaries.clear();
+}
+
+sim::Task input_items(Ctx& cx, Activation& a, const Process& p, ByteChannel& ch, const std::vector<IoItem>& items,
+                      std::size_t first) {
+  for (std::size_t i = first; i < items.size(); ++i) {
+    const IoItem& item = items[i];
+    Loc l;
+    at_statement(cx, p.pos, [&] {
+      l = locate(cx, a, *item.value);
+      if (l.kind == Loc::Kind::code) cx.ws.charge(l.address);
+    });
+    const std::uint32_t bytes = l.is_array() ? static_cast<std::uint32_t>(l.bytes()) : static_cast<std::uint32_t>(element_bytes(l.prim));
+    co_await ch.in(cx.proc, l.data, bytes);
+    if (item.array) {
+      const std::int32_t count = read_word(l.data, l.prim);
+      Loc arr;
+      at_statement(cx, p.pos, [&] {
+        arr = locate(cx, a, *item.array);
+        if (count < 0 || count > arr.dims.front()) throw t800::RunTimeError("counted array input longer than its array");
+      });
+      std::size_t inner = element_bytes(arr.prim);
+      for (std::size_t d = 1; d < arr.dims.size(); ++d) inner *= static_cast<std::size_t>(arr.dims[d]);
+      if (count > 0) co_await ch.in(cx.proc, arr.data, static_cast<std::uint32_t>(inner * static_cast<std::size_t>(count)));
+    }
+  }
+}
+
+sim::Task input(Ctx& cx, Activation& a, const Process& p) {
+  cx.at(p.pos);
+  ByteChannel& ch = channel_of(cx, a, *p.channel);
+  co_await input_items(cx, a, p, ch, p.items, 0);
+}
+
+// c ? CASE: the tag, then the variant's items and process.
+sim::Task case_input(Ctx& cx, Activation& a, const Process& p) {
+  cx.at(p.pos);
+  ByteChannel& ch = channel_of(cx, a, *p.channel);
+  std::uint8_t tag = 0;
+  co_await ch.in(cx.proc, &tag, 1);
+  const Variant* chosen = nullptr;
+  for (const auto& v : p.variants) {
+    if (v.tag_index == tag) chosen = &v;
+  }
+  if (chosen == nullptr) {
+    at_statement(cx, p.pos, [] { throw t800::RunTimeError("CASE input: no variant for the tag received"); });
+  }
+  // the tag selects its variant as a CASE does (`ldl tag; eqc t; cj ...`)
+  cx.ws.charge(Cost::of(Instr::ldl, cx.ws.size_words()) + Cost::of(Instr::eqc, tag) + Cost::of(Instr::cj_not_taken));
+  const Mark m = mark(cx, a);
+  declare_all(cx, a, chosen->specs);
+  co_await input_items(cx, a, p, ch, chosen->items, 0);
+  if (chosen->process) {
+    if (chosen->process->waits) co_await execute(cx, a, *chosen->process);
+    else at_statement(cx, chosen->process->pos, [&] { run(cx, a, *chosen->process); });
+  }
+  release(cx, a, m);
+}
+
+// --------------------------------------------------------------------------------- PAR
+
+sim::Task branch(Ctx& parent, Activation& a, const Process& body, occam::Process& q, const Decl* index, std::int32_t i) {
+  const Unit& u = parent.layout.of(body);
+  Ctx cx(q, parent.ws.memory(), parent.ws.options(), parent.layout, parent.files, parent.where, parent.routine);
+  Activation act(u.depth, &a, u.cells, u.storage_bytes, u.frame_words, false);
+  if (index != nullptr) {
+    Cell& c = act.cell(index->cell);
+    c.data = act.storage(index->offset);
+    write_word(c.data, Prim::Int, i);
+    c.slot = cx.ws.allocate(1);
+    c.reach = Reach::local;
+  }
+  if (body.waits) co_await execute(cx, act, body);
+  else at_statement(cx, body.pos, [&] { run(cx, act, body); });
+}
+
+sim::Task par(Ctx& cx, Activation& a, const Process& p) {
+  cx.at(p.pos);
+  occam::Par par(fmt::format("par@{}", p.pos.line));
+  if (p.priority) par.priority_first();
+  if (p.replicator) {
+    Word base(0), count(0);
+    at_statement(cx, p.pos, [&] {
+      base = eval_word(cx, a, *p.replicator->base);
+      count = eval_word(cx, a, *p.replicator->count);
+      t800::detail::check(base);
+      t800::detail::check(count);
+      if (count.value() < 0) throw t800::RunTimeError("PAR FOR: negative replicator count");
+    });
+    const Process& body = *p.body[0];
+    const Decl* index = p.replicator->index.get();
+    for (std::int32_t k = 0; k < count.value(); ++k) {
+      const std::int32_t i = base.value() + k;
+      par.add([&cx, &a, &body, index, i](occam::Process& q) { return branch(cx, a, body, q, index, i); });
+    }
+  } else {
+    for (const auto& b : p.body) {
+      const Process& body = *b;
+      par.add([&cx, &a, &body](occam::Process& q) { return branch(cx, a, body, q, nullptr, 0); });
+    }
+  }
+  co_await par.run(cx.proc);
+}
+
+// --------------------------------------------------------------------------------- ALT
+
+struct AltOption {
+  const Alternative* alt;
+  std::int32_t index;  // the replicator's value for a replicated ALT
+};
+
+sim::Task alt(Ctx& cx, Activation& a, const Process& p) {
+  cx.at(p.pos);
+  std::vector<AltOption> options;
+  std::vector<occam::Alt::Guard> guards;
+  Cell* index_cell = nullptr;
+  auto add_guard = [&](const Alternative& alt, std::int32_t i) {
+    bool enabled = true;
+    if (alt.precondition) {
+      const Cond c = eval_cond(cx, a, *alt.precondition);
+      t800::detail::check(c);
+      if (!c.is_constant()) cx.ws.charge(c.as_value());
+      enabled = c.value();
+    }
+    switch (alt.guard_kind) {
+      case GuardKind::Input:
+      case GuardKind::CaseInput: {
+        ByteChannel& ch = channel_of(cx, a, *alt.guard->channel);
+        guards.push_back(occam::Alt::input(ch, enabled));
+        break;
+      }
+      case GuardKind::Timer: {
+        const Word t = eval_word(cx, a, *alt.guard->values[0]);
+        t800::detail::check(t);
+        cx.ws.charge(t.load());
+        guards.push_back(occam::Alt::timer_after(static_cast<std::uint32_t>(t.value()), enabled));
+        break;
+      }
+      case GuardKind::Skip: guards.push_back(occam::Alt::skip(enabled)); break;
+      case GuardKind::Nested: throw t800::RunTimeError("a nested ALT is not run yet");
+    }
+    options.push_back({&alt, i});
+  };
+  at_statement(cx, p.pos, [&] {
+    if (p.replicator) {
+      const Word base = eval_word(cx, a, *p.replicator->base);
+      const Word count = eval_word(cx, a, *p.replicator->count);
+      t800::detail::check(base);
+      t800::detail::check(count);
+      if (count.value() < 0) throw t800::RunTimeError("ALT FOR: negative replicator count");
+      const Decl& d = *p.replicator->index;
+      index_cell = &a.cell(d.cell);
+      index_cell->data = a.storage(d.offset);
+      index_cell->reach = Reach::local;
+      index_cell->slot = cx.ws.size_words();
+      for (std::int32_t k = 0; k < count.value(); ++k) {
+        write_word(index_cell->data, Prim::Int, base.value() + k);
+        add_guard(p.alternatives[0], base.value() + k);
+      }
+    } else {
+      for (const auto& alt : p.alternatives) add_guard(alt, 0);
+    }
+  });
+  int chosen = -1;
+  occam::Alt selector(std::move(guards));
+  co_await selector.select(cx.proc, chosen);
+  const AltOption& o = options[static_cast<std::size_t>(chosen)];
+  if (index_cell != nullptr) write_word(index_cell->data, Prim::Int, o.index);
+  const Alternative& alt = *o.alt;
+  if (alt.guard_kind == GuardKind::Input) co_await input(cx, a, *alt.guard);
+  if (alt.guard_kind == GuardKind::CaseInput) {
+    co_await case_input(cx, a, *alt.guard);
+    co_return;
+  }
+  if (alt.process) {
+    if (alt.process->waits) co_await execute(cx, a, *alt.process);
+    else at_statement(cx, alt.process->pos, [&] { run(cx, a, *alt.process); });
+  }
+}
+
+// ---------------------------------------------------------------------------- PROC calls
+
+Activation& definer(Activation& a, int depth) {
+  Activation* act = &a;
+  while (act->depth() > depth) act = act->outer();
+  return *act;
+}
+
+// The arguments, as occ21 passes them: a VAL scalar of a word by value (its code leaves it in
+// a register, or stored into the new frame beyond the third), a VAL REAL64 or INT64, any
+// non-VAL and any array by its address (`ldlp x`, or the pointer `ldl p`).
+void bind_arguments(Ctx& caller, Activation& a, const Spec& routine, const std::vector<ExprPtr>& args, Ctx& callee,
+                    Activation& act, std::uint16_t frame_words) {
+  for (std::size_t i = 0; i < routine.formals.size(); ++i) {
+    const Decl& f = *routine.formals[i].decl;
+    const Expr& e = *args[i];
+    Cell& c = act.cell(f.cell);
+    c.slot = static_cast<std::uint16_t>(frame_words + 1 + i);
+    const Prim prim = f.type.prim;
+    const bool by_value = f.is_val && !f.type.is_array() && prim != Prim::Real64 && prim != Prim::Int64 &&
+                          prim != Prim::Chan && prim != Prim::Timer;
+    if (by_value) {
+      c.data = act.storage(f.offset);
+      c.dims.clear();
+      c.reach = Reach::local;
+      if (prim == Prim::Real32) {
+        const Loc l = (e.kind == ExprKind::Name || e.kind == ExprKind::Subscript) ? locate(caller, a, e) : Loc{};
+        if (l.data != nullptr && l.kind == Loc::Kind::local) {
+          caller.ws.op(Instr::ldl, l.slot);
+          std::memcpy(c.data, l.data, 4);
+        } else {
+          const auto o = eval_real<float>(caller, a, e);
+          write_as<float>(c.data, o.value);
+          const std::uint16_t t = caller.ws.size_words();
+          caller.ws.charge(o.push + Cost::of(Instr::ldlp, t) + Cost::of(Instr::fpstnlsn) + Cost::of(Instr::ldl, t));
+        }
+      } else {
+        eval_bytes(caller, a, e, c.data);  // charges the value's code
+      }
+      if (i >= 3) caller.ws.op(Instr::stl, -static_cast<std::int64_t>(routine.formals.size() - i));
+      continue;
+    }
+    if (f.is_val && !f.type.is_array() && e.kind != ExprKind::Name && e.kind != ExprKind::Subscript) {
+      // a VAL REAL64/INT64 expression: its value in a temporary, passed by address
+      c.data = act.storage(f.offset);
+      eval_bytes(caller, a, e, c.data);
+      const std::uint16_t t = caller.ws.size_words();
+      caller.ws.charge(Cost::of(Instr::ldlp, t) + Cost::of(prim == Prim::Real64 ? Instr::fpstnldb : Instr::stl, t) +
+                       Cost::of(Instr::ldlp, t));
+      c.dims.clear();
+      c.reach = Reach::pointer;
+      continue;
+    }
+    const Loc l = locate(caller, a, e);
+    c.data = l.data;
+    c.dims.assign(l.dims.begin(), l.dims.end());
+    c.reach = l.kind == Loc::Kind::constant ? Reach::constant : Reach::pointer;
+    c.in_workspace = false;
+    caller.ws.charge(l.base());
+    if (i >= 3) caller.ws.op(Instr::stl, -static_cast<std::int64_t>(routine.formals.size() - i));
+  }
+  (void)callee;
+}
+
+struct Frame {
+  const Spec& routine;
+  const Unit& unit;
+  Ctx callee;
+  Activation act;
+  Frame(Ctx& caller, Activation& a, const Spec& r)
+      : routine(r),
+        unit(caller.layout.of(r)),
+        callee(caller, r.names[0]->name),
+        act(unit.depth, &definer(a, unit.depth - 1), unit.cells, unit.storage_bytes, 0, true) {}
+  // call; ajw -n (the callee's frame and the return address)
+  void enter(Ctx& caller) {
+    caller.ws.op(Instr::call, kProcCallOffset);
+    callee.ws.op(Instr::ajw, -static_cast<std::int64_t>(unit.frame_words + 1));
+  }
+  // ajw n; ret
+  void leave() {
+    callee.ws.op(Instr::ajw, unit.frame_words + 1);
+    callee.ws.op(Instr::ret);
+  }
+};
+
+}  // namespace
+
+sim::Task call_proc(Ctx& cx, Activation& a, const Process& call) {
+  cx.at(call.pos);
+  const Spec& routine = *call.callee->spec;
+  Frame f(cx, a, routine);
+  at_statement(cx, call.pos, [&] { bind_arguments(cx, a, routine, call.values, f.callee, f.act, f.unit.frame_words); });
+  f.enter(cx);
+  co_await execute(f.callee, f.act, *routine.body);
+  f.leave();
+  a.temporaries.clear();
+}
+
+void call_proc_now(Ctx& cx, Activation& a, const Process& call) {
+  const Spec& routine = *call.callee->spec;
+  Frame f(cx, a, routine);
+  bind_arguments(cx, a, routine, call.values, f.callee, f.act, f.unit.frame_words);
+  f.enter(cx);
+  run(f.callee, f.act, *routine.body);
+  f.leave();
+  a.temporaries.clear();
+}
+
+std::vector<std::vector<std::byte>> call_function(Ctx& cx, Activation& a, const Expr& e) {
+  const Spec& routine = *e.decl->spec;
+  Frame f(cx, a, routine);
+  bind_arguments(cx, a, routine, e.operands, f.callee, f.act, f.unit.frame_words);
+  f.enter(cx);
+  const Mark m = mark(f.callee, f.act);
+  declare_all(f.callee, f.act, routine.valof_specs);
+  if (routine.body) run(f.callee, f.act, *routine.body);
+  std::vector<std::vector<std::byte>> results;
+  for (const auto& r : routine.result_values) {
+    auto& out = results.emplace_back(16);
+    eval_bytes(f.callee, f.act, *r, out.data());  // RESULT: loaded into the registers
+  }
+  release(f.callee, f.act, m);
+  f.leave();
+  return results;
+}
+
+// ------------------------------------------------------------------------------ processes
+
+namespace {
+
+// An IF's choices in turn (a nested IF's among them): false if no condition holds.
+bool run_if(Ctx& cx, Activation& a, const Process& p) {
+  if (p.replicator) {
+    const Word base = eval_word(cx, a, *p.replicator->base);
+    const Word count = eval_word(cx, a, *p.replicator->count);
+    const Decl& d = *p.replicator->index;
+    t800::SeqFor loop(cx.ws, base, count);
+    Cell& c = a.cell(d.cell);
+    c.data = a.storage(d.offset);
+    c.reach = Reach::local;
+    c.slot = loop.index().slot();
+    for (; loop.more(); loop.next()) {
+      write_word(c.data, Prim::Int, loop.index().value());
+      const Choice& ch = p.choices[0];
+      if (ch.condition == nullptr ? run_if(cx, a, *ch.process) : t800::when(cx.ws, eval_cond(cx, a, *ch.condition))) {
+        if (ch.condition != nullptr) run(cx, a, *ch.process);
+        return true;
+      }
+    }
+    return false;
+  }
+  for (const auto& ch : p.choices) {
+    const Mark m = mark(cx, a);
+    declare_all(cx, a, ch.specs);
+    const bool taken = ch.condition == nullptr ? run_if(cx, a, *ch.process) : t800::when(cx.ws, eval_cond(cx, a, *ch.condition));
+    if (taken && ch.condition != nullptr) run(cx, a, *ch.process);
+    release(cx, a, m);
+    if (taken) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void run(Ctx& cx, Activation& a, const Process& p) {
+  try {
+    run_statement(cx, a, p);
+  } catch (const t800::RunTimeError& e) {
+    rethrow_at(cx, p.pos, e);
+  }
+}
+
+namespace {
+
+void run_statement(Ctx& cx, Activation& a, const Process& p) {
+  switch (p.kind) {
+    case ProcessKind::Skip: return;
+    case ProcessKind::Assign:
+      if (p.targets.size() == 1 && p.values.size() == 1) {
+        assign(cx, a, *p.targets[0], *p.values[0]);
+      } else if (p.values.size() == 1 && p.values[0]->kind == ExprKind::Call) {
+        // a, b := f(x): the results, then each stored
+        const auto results = call_function(cx, a, *p.values[0]);
+        for (std::size_t i = 0; i < p.targets.size(); ++i) {
+          const Loc l = locate(cx, a, *p.targets[i]);
+          std::memcpy(l.data, results[i].data(), l.is_array() ? l.bytes() : element_bytes(l.prim));
+          cx.ws.charge(l.kind == Loc::Kind::local ? Cost::of(Instr::stl, l.slot) : l.base() + Cost::of(Instr::stnl, 0));
+        }
+      } else {
+        // a, b := x, y: every value first (into temporaries), then the stores
+        std::vector<std::vector<std::byte>> values;
+        for (const auto& v : p.values) {
+          auto& out = values.emplace_back(std::max<std::size_t>(16, item_bytes(v->type)));
+          eval_bytes(cx, a, *v, out.data());
+          cx.ws.op(Instr::stl, cx.ws.size_words() + static_cast<std::int64_t>(values.size()));
+        }
+        for (std::size_t i = 0; i < p.targets.size(); ++i) {
+          const Loc l = locate(cx, a, *p.targets[i]);
+          std::memcpy(l.data, values[i].data(), l.is_array() ? l.bytes() : element_bytes(l.prim));
+          cx.ws.op(Instr::ldl, cx.ws.size_words() + static_cast<std::int64_t>(i + 1));
+          cx.ws.charge(l.kind == Loc::Kind::local ? Cost::of(Instr::stl, l.slot) : l.base() + Cost::of(Instr::stnl, 0));
+        }
+      }
+      a.temporaries.clear();
+      return;
+    case ProcessKind::Seq:
+      if (p.replicator) {
+        const Word base = eval_word(cx, a, *p.replicator->base);
+        const Word count = eval_word(cx, a, *p.replicator->count);
+        const Decl& d = *p.replicator->index;
+        t800::SeqFor loop(cx.ws, base, count);
+        Cell& c = a.cell(d.cell);
+        c.data = a.storage(d.offset);
+        c.reach = Reach::local;
+        c.slot = loop.index().slot();
+        for (; loop.more(); loop.next()) {
+          write_word(c.data, Prim::Int, loop.index().value());
+          run(cx, a, *p.body[0]);
+        }
+        return;
+      }
+      for (const auto& b : p.body) run(cx, a, *b);
+      return;
+    case ProcessKind::If:
+      if (!run_if(cx, a, p)) t800::no_condition_true();
+      return;
+    case ProcessKind::While: {
+      t800::While loop(cx.ws);
+      while (loop.test(eval_cond(cx, a, *p.values[0]))) run(cx, a, *p.body[0]);
+      return;
+    }
+    case ProcessKind::Case: {
+      const Word s = eval_word(cx, a, *p.values[0]);
+      std::vector<std::vector<std::int32_t>> branches;
+      bool has_else = false;
+      std::size_t else_index = 0;
+      std::vector<std::size_t> option_of;
+      for (std::size_t i = 0; i < p.options.size(); ++i) {
+        if (p.options[i].is_else) {
+          has_else = true;
+          else_index = i;
+          continue;
+        }
+        auto& v = branches.emplace_back();
+        for (std::int64_t x : p.options[i].values) v.push_back(static_cast<std::int32_t>(x));
+        option_of.push_back(i);
+      }
+      const std::size_t chosen = t800::detail::case_of(cx.ws, s, branches, has_else);
+      const Option& o = p.options[chosen < option_of.size() ? option_of[chosen] : else_index];
+      const Mark m = mark(cx, a);
+      declare_all(cx, a, o.specs);
+      run(cx, a, *o.process);
+      release(cx, a, m);
+      return;
+    }
+    case ProcessKind::Call: call_proc_now(cx, a, p); return;
+    case ProcessKind::Scoped: {
+      const Mark m = mark(cx, a);
+      declare_all(cx, a, p.specs);
+      run(cx, a, *p.body[0]);
+      release(cx, a, m);
+      return;
+    }
+    default: break;
+  }
+  throw std::logic_error("occam2run: a waiting process run without a coroutine");
+}
+
+}  // namespace
+
+sim::Task execute(Ctx& cx, Activation& a, const Process& p) {
+  if (!p.waits) {
+    at_statement(cx, p.pos, [&] { run(cx, a, p); });
+    co_return;
+  }
+  switch (p.kind) {
+    case ProcessKind::Stop:
+      cx.at(p.pos);
+      at_statement(cx, p.pos, [] { throw t800::RunTimeError("STOP"); });
+      co_return;
+    case ProcessKind::Output: co_await output(cx, a, p); co_return;
+    case ProcessKind::Input: co_await input(cx, a, p); co_return;
+    case ProcessKind::CaseInput: co_await case_input(cx, a, p); co_return;
+    case ProcessKind::TimerRead: {
+      cx.at(p.pos);
+      std::uint32_t t = 0;
+      co_await occam::Timer::read(cx.proc, t);
+      Loc l;
+      at_statement(cx, p.pos, [&] { l = locate(cx, a, *p.items[0].value); });
+      write_word(l.data, Prim::Int, static_cast<std::int32_t>(t));
+      co_return;
+    }
+    case ProcessKind::Delay: {
+      cx.at(p.pos);
+      Word t(0);
+      at_statement(cx, p.pos, [&] {
+        t = eval_word(cx, a, *p.values[0]);
+        t800::detail::check(t);
+        cx.ws.charge(t.load());
+      });
+      co_await occam::Timer::wait_after(cx.proc, static_cast<std::uint32_t>(t.value()));
+      co_return;
+    }
+    case ProcessKind::Par: co_await par(cx, a, p); co_return;
+    case ProcessKind::Alt: co_await alt(cx, a, p); co_return;
+    case ProcessKind::Seq:
+      if (p.replicator) {
+        Word base(0), count(0);
+        at_statement(cx, p.pos, [&] {
+          base = eval_word(cx, a, *p.replicator->base);
+          count = eval_word(cx, a, *p.replicator->count);
+        });
+        const Decl& d = *p.replicator->index;
+        std::unique_ptr<t800::SeqFor> loop;
+        at_statement(cx, p.pos, [&] { loop = std::make_unique<t800::SeqFor>(cx.ws, base, count); });
+        Cell& c = a.cell(d.cell);
+        c.data = a.storage(d.offset);
+        c.reach = Reach::local;
+        c.slot = loop->index().slot();
+        for (; loop->more(); loop->next()) {
+          write_word(c.data, Prim::Int, loop->index().value());
+          co_await execute(cx, a, *p.body[0]);
+        }
+        co_return;
+      }
+      for (const auto& b : p.body) {
+        if (b->waits) co_await execute(cx, a, *b);
+        else at_statement(cx, b->pos, [&] { run(cx, a, *b); });
+      }
+      co_return;
+    case ProcessKind::If: {
+      // the conditions do not wait: find the choice, then run it
+      const Process* chosen = nullptr;
+      Mark m{};
+      at_statement(cx, p.pos, [&] {
+        for (const auto& ch : p.choices) {
+          if (ch.condition == nullptr) throw t800::RunTimeError("a nested IF around a waiting process is not run yet");
+          m = mark(cx, a);
+          declare_all(cx, a, ch.specs);
+          if (p.replicator) throw t800::RunTimeError("a replicated IF around a waiting process is not run yet");
+          if (t800::when(cx.ws, eval_cond(cx, a, *ch.condition))) {
+            chosen = ch.process.get();
+            return;
+          }
+          release(cx, a, m);
+        }
+        t800::no_condition_true();
+      });
+      co_await execute(cx, a, *chosen);
+      release(cx, a, m);
+      co_return;
+    }
+    case ProcessKind::While: {
+      t800::While loop(cx.ws);
+      for (;;) {
+        bool go = false;
+        at_statement(cx, p.pos, [&] { go = loop.test(eval_cond(cx, a, *p.values[0])); });
+        if (!go) break;
+        co_await execute(cx, a, *p.body[0]);
+      }
+      co_return;
+    }
+    case ProcessKind::Case: {
+      const Option* o = nullptr;
+      at_statement(cx, p.pos, [&] {
+        const Word s = eval_word(cx, a, *p.values[0]);
+        std::vector<std::vector<std::int32_t>> branches;
+        std::vector<std::size_t> option_of;
+        bool has_else = false;
+        std::size_t else_index = 0;
+        for (std::size_t i = 0; i < p.options.size(); ++i) {
+          if (p.options[i].is_else) {
+            has_else = true;
+            else_index = i;
+            continue;
+          }
+          auto& v = branches.emplace_back();
+          for (std::int64_t x : p.options[i].values) v.push_back(static_cast<std::int32_t>(x));
+          option_of.push_back(i);
+        }
+        const std::size_t chosen = t800::detail::case_of(cx.ws, s, branches, has_else);
+        o = &p.options[chosen < option_of.size() ? option_of[chosen] : else_index];
+      });
+      const Mark m = mark(cx, a);
+      at_statement(cx, o->pos, [&] { declare_all(cx, a, o->specs); });
+      co_await execute(cx, a, *o->process);
+      release(cx, a, m);
+      co_return;
+    }
+    case ProcessKind::Call: co_await call_proc(cx, a, p); co_return;
+    case ProcessKind::Scoped: {
+      const Mark m = mark(cx, a);
+      at_statement(cx, p.pos, [&] { declare_all(cx, a, p.specs); });
+      co_await execute(cx, a, *p.body[0]);
+      release(cx, a, m);
+      co_return;
+    }
+    default: break;
+  }
+  throw std::logic_error("occam2run: unexpected process");
+}
+
+}  // namespace t800emu::occam2run

@@ -1,0 +1,221 @@
+#include "tools/app/occam_run_command.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "emulator/occam/environment.hpp"
+#include "emulator/occam2/front_end.hpp"
+#include "emulator/occam2run/interpreter.hpp"
+#include "emulator/sim/process_error.hpp"
+#include "emulator/t800/processor.hpp"
+#include "tools/app/atomic_file.hpp"
+
+namespace t800emu::app {
+
+namespace {
+
+constexpr int kOk = 0, kProgramFailed = 1, kUsageError = 2;
+
+struct Options {
+  std::string file;
+  occam::Priority priority = occam::Priority::low;
+  std::string speed = "20";
+  bool external = false;
+  int wait = 0;
+  std::optional<double> max_time_s;
+  std::string report;
+};
+
+[[noreturn]] void usage(const std::string& what) { throw std::invalid_argument(what); }
+
+Options parse(int argc, char** argv) {
+  Options o;
+  auto value = [&](int& i, std::string_view name) -> std::string {
+    if (i + 1 >= argc) usage(fmt::format("{} needs a value", name));
+    return argv[++i];
+  };
+  for (int i = 0; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "--priority") {
+      const std::string v = value(i, a);
+      if (v == "low") o.priority = occam::Priority::low;
+      else if (v == "high") o.priority = occam::Priority::high;
+      else usage(fmt::format("--priority '{}': expected low or high", v));
+    } else if (a == "--speed") {
+      o.speed = value(i, a);
+      if (!t800::Clock::from_speed_grade(o.speed)) usage(fmt::format("--speed '{}': expected 17.5, 20, 22.5, 25, 30 or 35 (MHz)", o.speed));
+    } else if (a == "--memory") {
+      const std::string v = value(i, a);
+      if (v == "onchip") o.external = false;
+      else if (v == "external") o.external = true;
+      else usage(fmt::format("--memory '{}': expected onchip or external", v));
+    } else if (a == "--wait") {
+      const std::string v = value(i, a);
+      std::size_t used = 0;
+      int n = -1;
+      try {
+        n = std::stoi(v, &used);
+      } catch (const std::exception&) {
+      }
+      if (used != v.size() || n < 0 || n > 15) usage(fmt::format("--wait '{}': expected wait states 0 to 15", v));
+      o.wait = n;
+    } else if (a == "--max-time") {
+      const std::string v = value(i, a);
+      std::size_t used = 0;
+      double s = -1;
+      try {
+        s = std::stod(v, &used);
+      } catch (const std::exception&) {
+      }
+      if (used != v.size() || !(s > 0) || s > 1e6) usage(fmt::format("--max-time '{}': expected seconds of emulated time, > 0", v));
+      o.max_time_s = s;
+    } else if (a == "--report") {
+      o.report = value(i, a);
+    } else if (!a.empty() && a[0] == '-') {
+      usage(fmt::format("{} is not an option of run FILE.occ (docs/occam.md: --priority, --speed, --memory, --wait, --max-time, --report)", a));
+    } else if (o.file.empty()) {
+      o.file = a;
+    } else {
+      usage(fmt::format("run takes one occam file, got '{}' too", a));
+    }
+  }
+  if (o.file.empty()) usage("run needs an occam file");
+  if (o.wait > 0 && !o.external) usage("--wait needs --memory external (on-chip memory has no wait states)");
+  return o;
+}
+
+// The program's console: keyboard gives stdin's bytes, then 255 for ever; screen and error
+// collect what the program outputs. Ideal devices: they take no emulated time.
+sim::Task keyboard(occam::Process& p, occam2run::ByteChannel& c, const std::string& input) {
+  for (std::size_t i = 0;; ++i) {
+    const std::uint8_t b = i < input.size() ? static_cast<std::uint8_t>(input[i]) : 255;
+    co_await c.out(p, &b, 1);
+  }
+}
+sim::Task sink(occam::Process& p, occam2run::ByteChannel& c, std::string& out) {
+  for (;;) {
+    std::uint8_t b = 0;
+    co_await c.in(p, &b, 1);
+    out.push_back(static_cast<char>(b));
+  }
+}
+
+}  // namespace
+
+bool is_occam_file(std::string_view path) { return path.size() > 4 && path.substr(path.size() - 4) == ".occ"; }
+
+int occam_run_command(int argc, char** argv) {
+  Options o;
+  try {
+    o = parse(argc, argv);
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "t800emu: error: {}\n", e.what());
+    return kUsageError;
+  }
+  std::optional<occam2::Compilation> compilation;
+  std::optional<occam2run::Interpreter> interpreter;
+  try {
+    compilation.emplace(occam2::compile_file(o.file));
+    interpreter.emplace(*compilation);
+  } catch (const occam2::CompileError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return kUsageError;
+  }
+  AtomicFile report;
+  if (!o.report.empty()) {
+    std::string error;
+    if (!report.open(o.report, error)) {
+      fmt::print(stderr, "t800emu: error: cannot write {}: {}\n", o.report, error);
+      return kUsageError;
+    }
+  }
+  const std::string input(std::istreambuf_iterator<char>(std::cin), {});
+
+  sim::Kernel kernel;
+  const t800::MemoryConfig memory = o.external ? t800::MemoryConfig::external(o.wait) : t800::MemoryConfig::onchip();
+  t800::Processor cpu(kernel, "T800", *t800::Clock::from_speed_grade(o.speed), memory);
+  occam::Environment console(kernel, "console");
+  occam2run::ByteChannel kb("keyboard", 1), screen("screen", 1), error("error", 1);
+  std::string out, err;
+  occam::Process& kb_device = console.create("keyboard", occam::Priority::low);
+  console.start(kb_device, keyboard(kb_device, kb, input));
+  occam::Process& screen_device = console.create("screen", occam::Priority::low);
+  console.start(screen_device, sink(screen_device, screen, out));
+  occam::Process& error_device = console.create("error", occam::Priority::low);
+  console.start(error_device, sink(error_device, error, err));
+  interpreter->start(cpu, o.priority, t800::CompileOptions{}, {&kb, &screen, &error});
+
+  std::string failure;
+  bool finished = false;
+  try {
+    const sim::Time limit = o.max_time_s ? sim::Time::zero() + sim::Duration::ps(static_cast<std::int64_t>(*o.max_time_s * 1e12))
+                                         : sim::Time::max();
+    const auto outcome = kernel.run(limit);
+    finished = cpu.processes().empty();
+    if (!finished) {
+      std::string blocked;
+      for (const occam::Process* p : cpu.processes()) {
+        blocked += fmt::format("\n  {} ({}): {} {}", p->name(), interpreter->whereabouts(*p), occam::to_string(p->wait_state().kind),
+                               p->wait_state().describe());
+      }
+      failure = outcome == sim::Kernel::Outcome::time_limit
+                    ? fmt::format("stopped at the time bound of {} s emulated (--max-time) before the program ended:{}", *o.max_time_s, blocked)
+                    : fmt::format("deadlock at {}: every process of the program is blocked:{}", kernel.now(), blocked);
+    }
+  } catch (const sim::ProcessError& e) {
+    try {
+      std::rethrow_exception(e.cause());
+    } catch (const occam2run::RunError& r) {
+      failure = r.what();
+    } catch (const std::exception& x) {
+      failure = fmt::format("process {}: {}", e.process(), x.what());
+    }
+  }
+  std::fwrite(out.data(), 1, out.size(), stdout);
+  std::fflush(stdout);
+  std::fwrite(err.data(), 1, err.size(), stderr);
+
+  const double t_us = (kernel.now() - sim::Time::zero()).as_us();
+  const double busy_us = cpu.busy().as_us();
+  const std::uint64_t cycles = cpu.clock().cycles_in(kernel.now() - sim::Time::zero());
+  fmt::print(stderr, "t800emu: {}: {} on one T800-{} ({} memory{}), {} priority\n", o.file, failure.empty() ? "ended" : "failed",
+             cpu.clock().grade(), o.external ? "external" : "on-chip", o.external ? fmt::format(", {} wait states", o.wait) : "",
+             occam::to_string(o.priority));
+  fmt::print(stderr, "t800emu: emulated time {:.3f} us ({} cycles), processor busy {:.3f} us ({:.1f}%)\n", t_us, cycles, busy_us,
+             t_us > 0 ? 100.0 * busy_us / t_us : 0.0);
+  if (!failure.empty()) fmt::print(stderr, "t800emu: {}\n", failure);
+  if (!o.report.empty()) {
+    nlohmann::ordered_json j;
+    j["program"] = o.file;
+    j["ended"] = failure.empty();
+    if (!failure.empty()) j["failure"] = failure;
+    j["speed_mhz"] = cpu.clock().grade();
+    j["memory"] = o.external ? "external" : "onchip";
+    j["wait_states"] = o.wait;
+    j["priority"] = occam::to_string(o.priority);
+    j["emulated_us"] = t_us;
+    j["cycles"] = cycles;
+    j["busy_us"] = busy_us;
+    j["utilisation"] = t_us > 0 ? busy_us / t_us : 0.0;
+    report.write(j.dump(2) + "\n");
+    std::string why;
+    if (!report.commit(why)) {
+      fmt::print(stderr, "t800emu: error: cannot write {}: {}\n", o.report, why);
+      return kUsageError;
+    }
+  }
+  (void)finished;
+  kernel.destroy_unfinished();
+  return failure.empty() ? kOk : kProgramFailed;
+}
+
+}  // namespace t800emu::app

@@ -19,6 +19,7 @@ struct Interpreter::Context {
   const occam2::FileSet& files;
   WhereaboutsTable& where;
   std::string routine;  // the PROC or FUNCTION whose body runs here
+  const TimerObserver* timer_observer = nullptr;
 
   Context(occam::Process& p, t800::MemoryConfig m, t800::CompileOptions o, const Layout& l, const occam2::FileSet& f,
           WhereaboutsTable& w, std::string r)
@@ -28,7 +29,7 @@ struct Interpreter::Context {
   // A call: the same process, a new frame.
   Context(Context& caller, std::string r)
       : proc(caller.proc), ws(t800::Workspace::SameProcess{}, caller.ws), layout(caller.layout), files(caller.files),
-        where(caller.where), routine(std::move(r)), caller_(&caller), me_(caller.me_) {
+        where(caller.where), routine(std::move(r)), timer_observer(caller.timer_observer), caller_(&caller), me_(caller.me_) {
     me_->proc = routine;
   }
   ~Context() {

@@ -293,6 +293,7 @@ sim::Task case_input(Ctx& cx, Activation& a, const Process& p) {
 sim::Task branch(Ctx& parent, Activation& a, const Process& body, occam::Process& q, const Decl* index, std::int32_t i) {
   const Unit& u = parent.layout.of(body);
   Ctx cx(q, parent.ws.memory(), parent.ws.options(), parent.layout, parent.files, parent.where, parent.routine);
+  cx.timer_observer = parent.timer_observer;
   Activation act(u.depth, &a, u.cells, u.storage_bytes, u.frame_words, false);
   if (index != nullptr) {
     Cell& c = act.cell(index->cell);
@@ -697,6 +698,7 @@ sim::Task execute(Ctx& cx, Activation& a, const Process& p) {
       cx.at(p.pos);
       std::uint32_t t = 0;
       co_await occam::Timer::read(cx.proc, t);
+      if (cx.timer_observer != nullptr && *cx.timer_observer) (*cx.timer_observer)(p.pos, cx.proc.now());
       Loc l;
       at_statement(cx, p.pos, [&] { l = locate(cx, a, *p.items[0].value); });
       write_word(l.data, Prim::Int, static_cast<std::int32_t>(t));

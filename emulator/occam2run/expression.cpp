@@ -798,6 +798,25 @@ void assign(Ctx& cx, Activation& a, const Expr& target, const Expr& value) {
                  Cost::of(Instr::move_base) + Cost::copy(words));
     return;
   }
+  if ((t.prim == Prim::Real32 || t.prim == Prim::Real64) && (value.kind == ExprKind::Name || value.kind == ExprKind::Subscript)) {
+    const Loc src = locate(cx, a, value);
+    if (src.kind != Loc::Kind::constant) {
+      // x := y of REALs is a data move, word by word (`ldl y; stl x`), no FPU (costed.hpp's
+      // Real::operator=(const Real&))
+      const Loc dst = locate(cx, a, target);
+      const int words = t.prim == Prim::Real32 ? 1 : 2;
+      auto word = [](const Loc& l, int w, bool store) {
+        const Instr local = store ? Instr::stl : Instr::ldl, through = store ? Instr::stnl : Instr::ldnl;
+        if (l.kind == Loc::Kind::local) return Cost::of(local, l.slot + w);
+        return l.base() + Cost::of(through, w);
+      };
+      Cost c;
+      for (int w = 0; w < words; ++w) c += word(src, w, false) + word(dst, w, true);
+      cx.ws.charge(c);
+      std::memcpy(dst.data, src.data, element_bytes(t.prim));
+      return;
+    }
+  }
   switch (t.prim) {
     case Prim::Real32: {
       const auto v = eval_real<float>(cx, a, value);

@@ -50,6 +50,7 @@ void Interpreter::start(t800::Processor& cpu, occam::Priority priority, t800::Co
   top_ = std::make_unique<Activation>(0, nullptr, layout_.top().cells, layout_.top().storage_bytes, 0, true);
   entry_context_ = std::make_unique<Context>(p, cpu.memory(), options, layout_, compilation_.files, where_, entry_->names[0]->name);
   Context& cx = *entry_context_;
+  cx.timer_observer = &timer_observer_;
   // the top level's VALs: constants in the code
   for (const auto& s : compilation_.program.specs) {
     if (s->kind == SpecKind::Abbreviation || s->kind == SpecKind::Retypes) {

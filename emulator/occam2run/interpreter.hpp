@@ -5,6 +5,7 @@
 // C++ kernels charge through (docs/cost-model.md, "occam 2 programs"): so the same occam costs
 // the same, written either way.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -33,6 +34,10 @@ struct Whereabouts {
 };
 using WhereaboutsTable = std::unordered_map<const occam::Process*, Whereabouts>;
 
+// Told the exact emulated instant of every timer read (`tim ? t`) and its statement: what a
+// test compares level times with, finer than the timer's ticks.
+using TimerObserver = std::function<void(occam2::Position, sim::Time)>;
+
 struct EntryChannels {
   ByteChannel* keyboard;
   ByteChannel* screen;
@@ -51,6 +56,8 @@ class Interpreter {
   const occam2::Spec& entry() const { return *entry_; }
   const occam2::FileSet& files() const { return compilation_.files; }
 
+  void observe_timer_reads(TimerObserver f) { timer_observer_ = std::move(f); }
+
   // Starts the entry PROC as a process on `cpu`; its code is compiled with `options`.
   void start(t800::Processor& cpu, occam::Priority priority, t800::CompileOptions options, EntryChannels channels);
 
@@ -64,6 +71,7 @@ class Interpreter {
   Layout layout_;
   const occam2::Spec* entry_ = nullptr;
   WhereaboutsTable where_;  // before the contexts, which leave it as they go
+  TimerObserver timer_observer_;
   std::unique_ptr<Activation> top_;
   std::unique_ptr<Activation> entry_activation_;
   std::unique_ptr<Context> entry_context_;

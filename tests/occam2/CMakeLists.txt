@@ -4,6 +4,11 @@ add_executable(occam2_tests lexer_tests.cpp parser_tests.cpp checker_tests.cpp)
 target_link_libraries(occam2_tests PRIVATE t800emu_occam2 catch_main)
 target_compile_definitions(occam2_tests PRIVATE OCCAM2_GOOD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/good")
 catch_discover_tests(occam2_tests TEST_PREFIX "occam2.")
+# The shipped 2-DOF controller in occam against the C++ transliteration (torques, level times).
+add_executable(occam2_controller_tests controller_tests.cpp)
+target_link_libraries(occam2_controller_tests PRIVATE t800emu_occam2run catch_main)
+target_compile_definitions(occam2_controller_tests PRIVATE OCCAM2_SHIPPED_DIR="${PROJECT_SOURCE_DIR}/occam_kernels/occam")
+catch_discover_tests(occam2_controller_tests TEST_PREFIX "occam2.")
 
 set(EXPECT_CHECK sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.sh)
 set(T800EMU_BIN $<TARGET_FILE:t800emu>)

@@ -12,11 +12,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "emulator/occam/environment.hpp"
 #include "emulator/occam2/front_end.hpp"
-#include "emulator/occam2run/interpreter.hpp"
-#include "emulator/sim/process_error.hpp"
-#include "emulator/t800/processor.hpp"
+#include "emulator/occam2run/console_run.hpp"
 #include "tools/app/atomic_file.hpp"
 
 namespace t800emu::app {
@@ -93,22 +90,6 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-// The program's console: keyboard gives stdin's bytes, then 255 for ever; screen and error
-// collect what the program outputs. Ideal devices: they take no emulated time.
-sim::Task keyboard(occam::Process& p, occam2run::ByteChannel& c, const std::string& input) {
-  for (std::size_t i = 0;; ++i) {
-    const std::uint8_t b = i < input.size() ? static_cast<std::uint8_t>(input[i]) : 255;
-    co_await c.out(p, &b, 1);
-  }
-}
-sim::Task sink(occam::Process& p, occam2run::ByteChannel& c, std::string& out) {
-  for (;;) {
-    std::uint8_t b = 0;
-    co_await c.in(p, &b, 1);
-    out.push_back(static_cast<char>(b));
-  }
-}
-
 }  // namespace
 
 bool is_occam_file(std::string_view path) { return path.size() > 4 && path.substr(path.size() - 4) == ".occ"; }
@@ -138,72 +119,36 @@ int occam_run_command(int argc, char** argv) {
       return kUsageError;
     }
   }
-  const std::string input(std::istreambuf_iterator<char>(std::cin), {});
-
-  sim::Kernel kernel;
-  const t800::MemoryConfig memory = o.external ? t800::MemoryConfig::external(o.wait) : t800::MemoryConfig::onchip();
-  t800::Processor cpu(kernel, "T800", *t800::Clock::from_speed_grade(o.speed), memory);
-  occam::Environment console(kernel, "console");
-  occam2run::ByteChannel kb("keyboard", 1), screen("screen", 1), error("error", 1);
-  std::string out, err;
-  occam::Process& kb_device = console.create("keyboard", occam::Priority::low);
-  console.start(kb_device, keyboard(kb_device, kb, input));
-  occam::Process& screen_device = console.create("screen", occam::Priority::low);
-  console.start(screen_device, sink(screen_device, screen, out));
-  occam::Process& error_device = console.create("error", occam::Priority::low);
-  console.start(error_device, sink(error_device, error, err));
-  interpreter->start(cpu, o.priority, t800::CompileOptions{}, {&kb, &screen, &error});
-
-  std::string failure;
-  bool finished = false;
-  try {
-    const sim::Time limit = o.max_time_s ? sim::Time::zero() + sim::Duration::ps(static_cast<std::int64_t>(*o.max_time_s * 1e12))
-                                         : sim::Time::max();
-    const auto outcome = kernel.run(limit);
-    finished = cpu.processes().empty();
-    if (!finished) {
-      std::string blocked;
-      for (const occam::Process* p : cpu.processes()) {
-        blocked += fmt::format("\n  {} ({}): {} {}", p->name(), interpreter->whereabouts(*p), occam::to_string(p->wait_state().kind),
-                               p->wait_state().describe());
-      }
-      failure = outcome == sim::Kernel::Outcome::time_limit
-                    ? fmt::format("stopped at the time bound of {} s emulated (--max-time) before the program ended:{}", *o.max_time_s, blocked)
-                    : fmt::format("deadlock at {}: every process of the program is blocked:{}", kernel.now(), blocked);
-    }
-  } catch (const sim::ProcessError& e) {
-    try {
-      std::rethrow_exception(e.cause());
-    } catch (const occam2run::RunError& r) {
-      failure = r.what();
-    } catch (const std::exception& x) {
-      failure = fmt::format("process {}: {}", e.process(), x.what());
-    }
-  }
-  std::fwrite(out.data(), 1, out.size(), stdout);
+  occam2run::ConsoleSettings settings;
+  settings.keyboard.assign(std::istreambuf_iterator<char>(std::cin), {});
+  settings.priority = o.priority;
+  settings.clock = *t800::Clock::from_speed_grade(o.speed);
+  settings.memory = o.external ? t800::MemoryConfig::external(o.wait) : t800::MemoryConfig::onchip();
+  settings.max_time_s = o.max_time_s;
+  const occam2run::ConsoleRun r = occam2run::run_on_console(*interpreter, settings);
+  std::fwrite(r.screen.data(), 1, r.screen.size(), stdout);
   std::fflush(stdout);
-  std::fwrite(err.data(), 1, err.size(), stderr);
+  std::fwrite(r.error.data(), 1, r.error.size(), stderr);
 
-  const double t_us = (kernel.now() - sim::Time::zero()).as_us();
-  const double busy_us = cpu.busy().as_us();
-  const std::uint64_t cycles = cpu.clock().cycles_in(kernel.now() - sim::Time::zero());
-  fmt::print(stderr, "t800emu: {}: {} on one T800-{} ({} memory{}), {} priority\n", o.file, failure.empty() ? "ended" : "failed",
-             cpu.clock().grade(), o.external ? "external" : "on-chip", o.external ? fmt::format(", {} wait states", o.wait) : "",
+  const double t_us = r.emulated.as_us();
+  const double busy_us = r.busy.as_us();
+  fmt::print(stderr, "t800emu: {}: {} on one T800-{} ({} memory{}), {} priority\n", o.file, r.failure.empty() ? "ended" : "failed",
+             r.speed, o.external ? "external" : "on-chip", o.external ? fmt::format(", {} wait states", o.wait) : "",
              occam::to_string(o.priority));
-  fmt::print(stderr, "t800emu: emulated time {:.3f} us ({} cycles), processor busy {:.3f} us ({:.1f}%)\n", t_us, cycles, busy_us,
+  fmt::print(stderr, "t800emu: emulated time {:.3f} us ({} cycles), processor busy {:.3f} us ({:.1f}%)\n", t_us, r.cycles, busy_us,
              t_us > 0 ? 100.0 * busy_us / t_us : 0.0);
-  if (!failure.empty()) fmt::print(stderr, "t800emu: {}\n", failure);
+  if (!r.failure.empty()) fmt::print(stderr, "t800emu: {}\n", r.failure);
   if (!o.report.empty()) {
     nlohmann::ordered_json j;
     j["program"] = o.file;
-    j["ended"] = failure.empty();
-    if (!failure.empty()) j["failure"] = failure;
-    j["speed_mhz"] = cpu.clock().grade();
+    j["ended"] = r.failure.empty();
+    if (!r.failure.empty()) j["failure"] = r.failure;
+    j["speed_mhz"] = r.speed;
     j["memory"] = o.external ? "external" : "onchip";
     j["wait_states"] = o.wait;
     j["priority"] = occam::to_string(o.priority);
     j["emulated_us"] = t_us;
-    j["cycles"] = cycles;
+    j["cycles"] = r.cycles;
     j["busy_us"] = busy_us;
     j["utilisation"] = t_us > 0 ? busy_us / t_us : 0.0;
     report.write(j.dump(2) + "\n");
@@ -213,9 +158,7 @@ int occam_run_command(int argc, char** argv) {
       return kUsageError;
     }
   }
-  (void)finished;
-  kernel.destroy_unfinished();
-  return failure.empty() ? kOk : kProgramFailed;
+  return r.failure.empty() ? kOk : kProgramFailed;
 }
 
 }  // namespace t800emu::app

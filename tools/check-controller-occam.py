@@ -31,6 +31,19 @@ def read(path):
     return (root / path).read_text()
 
 
+def spliced(path):
+    """The file with each #INCLUDE replaced by the included file's lines at its indentation,
+    as the occam front end reads it (the state and levels are shared with the benchmark)."""
+    out = []
+    for line in path.read_text().splitlines():
+        m = re.match(r'^(\s*)#INCLUDE "([^"]+)"', line)
+        if m and m.group(2).startswith("controller_2dof_"):
+            out += [m.group(1) + l if l.strip() else l for l in spliced(path.parent / m.group(2)).splitlines()]
+        else:
+            out.append(line)
+    return "\n".join(out) + "\n"
+
+
 # --- 1. the constants -------------------------------------------------------------------------
 def defaults():
     text = read("occam_kernels/robot/robot_parameters.hpp")
@@ -171,7 +184,7 @@ def check_levels(occam):
 
 
 def main():
-    occam = occam_file.read_text()
+    occam = spliced(occam_file)
     check_constants(occam)
     check_variables(occam)
     check_levels(occam)

@@ -2,6 +2,7 @@
 """Writes occam_kernels/occam/controller_2dof.samples, the input of controller_2dof.occ.
 
     python3 tools/make-controller-samples.py > occam_kernels/occam/controller_2dof.samples
+    python3 tools/make-controller-samples.py 10000   (more periods, for tools/bench-occam.sh)
 
 Ten periods, one line each: the 8 sample values q1 q2 q1d q2d dq1d dq2d ddq1d ddq2d as
 REAL32 bit patterns, '#' and 8 upper-case hex digits, space-separated (what in.hex in
@@ -49,7 +50,9 @@ def sample(k):
 
 
 def main():
-    for k in range(PERIODS):
+    # an optional count of periods (the benchmark, tools/bench-occam.sh, asks for more)
+    periods = int(sys.argv[1]) if len(sys.argv) > 1 else PERIODS
+    for k in range(periods):
         sys.stdout.write(" ".join(f"#{real32_bits(v):08X}" for v in sample(k)) + "\n")
 
 

@@ -1,0 +1,47 @@
+#pragma once
+// The program's console: keyboard, screen and error as ideal devices (docs/occam.md,
+// "Running"). A communication with one costs the program its instruction, as with a process
+// already waiting at the other end, and never blocks; the keyboard gives its bytes, then 255
+// for ever; screen and error keep what the program outputs. They are channels with a transport
+// (occam layer), so no device process waits for ever and a program that ends leaves nothing
+// blocked behind it.
+#include <cstdint>
+#include <string>
+
+#include "emulator/occam2run/runtime.hpp"
+
+namespace t800emu::occam2run {
+
+class Console {
+ public:
+  explicit Console(std::string keyboard_bytes);
+  Console(const Console&) = delete;
+  Console& operator=(const Console&) = delete;
+
+  ByteChannel& keyboard() { return keyboard_; }
+  ByteChannel& screen() { return screen_; }
+  ByteChannel& error() { return error_; }
+  const std::string& screen_output() const { return screen_out_.text; }
+  const std::string& error_output() const { return error_out_.text; }
+
+ private:
+  class Sink final : public occam::Transport {
+   public:
+    std::string text;
+    sim::Task output(occam::Process& p, occam::ChannelBase& c, const void* src, std::uint32_t bytes) override;
+    sim::Task input(occam::Process& p, occam::ChannelBase& c, void* dst, std::uint32_t bytes) override;
+  };
+  class Source final : public occam::Transport {
+   public:
+    explicit Source(std::string t) : text(std::move(t)) {}
+    std::string text;
+    std::size_t next = 0;
+    sim::Task output(occam::Process& p, occam::ChannelBase& c, const void* src, std::uint32_t bytes) override;
+    sim::Task input(occam::Process& p, occam::ChannelBase& c, void* dst, std::uint32_t bytes) override;
+  };
+  Source keyboard_in_;
+  Sink screen_out_, error_out_;
+  ByteChannel keyboard_{"keyboard", 1}, screen_{"screen", 1}, error_{"error", 1};
+};
+
+}  // namespace t800emu::occam2run

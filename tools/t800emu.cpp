@@ -40,6 +40,7 @@
 #include "tools/app/call_command.hpp"
 #include "tools/app/check_command.hpp"
 #include "tools/app/occam_run_command.hpp"
+#include "emulator/occam2run/occam_program.hpp"
 #include "tools/app/default_topology.hpp"
 #include "tools/app/eval_command.hpp"
 #include "tools/app/period_csv.hpp"
@@ -579,6 +580,7 @@ int main(int argc, char** argv) {
   }
   session::Registry registry;
   kernels::register_shipped(registry);
+  occam2run::register_occam_program(registry);
 
   if ((command == "costs" || command == "kernels" || command == "graph") &&
       (vm.count("trace") || vm.count("vcd") || vm.count("trace-periods") || vm.count("svg") || vm.count("html"))) {

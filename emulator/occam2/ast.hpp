@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -281,6 +282,9 @@ struct Program {
   // `CHAN OF INT`, which the tree's types point at
   std::vector<DeclPtr> predefined;
   std::vector<std::unique_ptr<types::Protocol>> inline_protocols;
+  // checker: what each PROC does with each parameter (usage.hpp's UseFlag bits: input, output,
+  // read, write), through the PROCs it calls; a configuration needs a channel's direction
+  std::map<const Decl*, std::vector<unsigned>> formal_use;
 };
 
 }  // namespace t800emu::occam2

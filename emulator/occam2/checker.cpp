@@ -322,6 +322,7 @@ class Checker {
       }
     }
     close();
+    program_.formal_use[&d] = pu.formals;
     proc_usage_[&d] = std::move(pu);
     declare(d);
   }

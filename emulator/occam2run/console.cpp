@@ -4,7 +4,11 @@
 
 namespace t800emu::occam2run {
 
-Console::Console(std::string keyboard_bytes) : keyboard_in_(std::move(keyboard_bytes)) {
+Console::Console(std::string keyboard_bytes) : Console(std::move(keyboard_bytes), own_screen_, own_error_) {}
+
+Console::Console(std::string keyboard_bytes, std::string& screen, std::string& error) : keyboard_in_(std::move(keyboard_bytes)) {
+  screen_out_.text = &screen;
+  error_out_.text = &error;
   keyboard_.set_transport(&keyboard_in_);
   keyboard_.set_external_ready(true);  // a byte is always there (an ALT's guard is ready)
   screen_.set_transport(&screen_out_);
@@ -14,7 +18,7 @@ Console::Console(std::string keyboard_bytes) : keyboard_in_(std::move(keyboard_b
 sim::Task Console::Sink::output(occam::Process& p, occam::ChannelBase&, const void* src, std::uint32_t bytes) {
   p.charge(occam::Operation::output, bytes);
   co_await p.spend();
-  text.append(static_cast<const char*>(src), bytes);
+  text->append(static_cast<const char*>(src), bytes);
 }
 sim::Task Console::Sink::input(occam::Process&, occam::ChannelBase& c, void*, std::uint32_t) {
   throw occam::UsageError("input from " + c.name() + ", which is an output of the console");

@@ -15,19 +15,21 @@ namespace t800emu::occam2run {
 class Console {
  public:
   explicit Console(std::string keyboard_bytes);
+  // The screen's and error's bytes appended to strings of the caller's (a run's record).
+  Console(std::string keyboard_bytes, std::string& screen, std::string& error);
   Console(const Console&) = delete;
   Console& operator=(const Console&) = delete;
 
   ByteChannel& keyboard() { return keyboard_; }
   ByteChannel& screen() { return screen_; }
   ByteChannel& error() { return error_; }
-  const std::string& screen_output() const { return screen_out_.text; }
-  const std::string& error_output() const { return error_out_.text; }
+  const std::string& screen_output() const { return *screen_out_.text; }
+  const std::string& error_output() const { return *error_out_.text; }
 
  private:
   class Sink final : public occam::Transport {
    public:
-    std::string text;
+    std::string* text = nullptr;
     sim::Task output(occam::Process& p, occam::ChannelBase& c, const void* src, std::uint32_t bytes) override;
     sim::Task input(occam::Process& p, occam::ChannelBase& c, void* dst, std::uint32_t bytes) override;
   };
@@ -39,6 +41,7 @@ class Console {
     sim::Task output(occam::Process& p, occam::ChannelBase& c, const void* src, std::uint32_t bytes) override;
     sim::Task input(occam::Process& p, occam::ChannelBase& c, void* dst, std::uint32_t bytes) override;
   };
+  std::string own_screen_, own_error_;
   Source keyboard_in_;
   Sink screen_out_, error_out_;
   ByteChannel keyboard_{"keyboard", 1}, screen_{"screen", 1}, error_{"error", 1};

@@ -410,6 +410,12 @@ sim::Task alt(Ctx& cx, Activation& a, const Process& p) {
   }
 }
 
+}  // namespace
+
+void declare_specs(Ctx& cx, Activation& a, const std::vector<SpecPtr>& specs) { declare_all(cx, a, specs); }
+
+namespace {
+
 // ---------------------------------------------------------------------------- PROC calls
 
 Activation& definer(Activation& a, int depth) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "emulator/occam/process.hpp"
 #include "emulator/occam2/front_end.hpp"
@@ -38,6 +39,16 @@ using WhereaboutsTable = std::unordered_map<const occam::Process*, Whereabouts>;
 // test compares level times with, finer than the timer's ticks.
 using TimerObserver = std::function<void(occam2::Position, sim::Time)>;
 
+// A configuration that cannot be placed: the component it concerns, and why.
+class PlacementError : public std::runtime_error {
+ public:
+  PlacementError(std::size_t component, const std::string& what) : std::runtime_error(what), component_(component) {}
+  std::size_t component() const { return component_; }
+
+ private:
+  std::size_t component_;
+};
+
 struct EntryChannels {
   ByteChannel* keyboard;
   ByteChannel* screen;
@@ -58,6 +69,27 @@ class Interpreter {
 
   void observe_timer_reads(TimerObserver f) { timer_observer_ = std::move(f); }
 
+  // A configuration (docs/topology-format.md, "occam programs"): the entry PROC's body (after
+  // its declarations) is a PAR of PROC calls, each a component a topology PLACEs on a node.
+  // Components are named by their PROC, "worker[3]" in a replicated PAR. Throws CompileError
+  // at the PAR (or the entry) if the body is not so.
+  struct Component {
+    std::string name;
+    occam2::Position pos;
+  };
+  std::vector<Component> components() const;
+
+  // Starts each component on its processor. `join(c, writer, reader)` puts channel c between
+  // the components of those indices (a soft channel on one processor, else a link) and returns
+  // false if it cannot. Throws PlacementError.
+  struct Placement {
+    t800::Processor* cpu;
+    occam::Priority priority;
+  };
+  using Join = std::function<bool(occam::ChannelBase& c, std::size_t writer, std::size_t reader)>;
+  void start_placed(const std::vector<Placement>& placements, occam::Scheduler& configuration, t800::CompileOptions options,
+                    EntryChannels channels, const Join& join);
+
   // Starts the entry PROC as a process on `cpu`; its code is compiled with `options`.
   void start(t800::Processor& cpu, occam::Priority priority, t800::CompileOptions options, EntryChannels channels);
 
@@ -75,6 +107,17 @@ class Interpreter {
   std::unique_ptr<Activation> top_;
   std::unique_ptr<Activation> entry_activation_;
   std::unique_ptr<Context> entry_context_;
+  // a configuration's components: their contexts and workspaces
+  std::vector<std::unique_ptr<Activation>> component_activations_;
+  std::vector<std::unique_ptr<Context>> component_contexts_;
+
+  // The entry's PAR and the specifications before it (a configuration).
+  struct Configuration {
+    std::vector<const std::vector<occam2::SpecPtr>*> specs;
+    const occam2::Process* par = nullptr;
+  };
+  Configuration configuration() const;
+  void prepare(Context& cx, EntryChannels channels);  // the top level's VALs and the entry's parameters
 };
 
 }  // namespace t800emu::occam2run

@@ -92,6 +92,7 @@ struct ProgramRecord {
   std::uint64_t output_hash = 14695981039346656037ull;
   std::vector<Metric> metrics;
   std::vector<std::string> warnings;  // said in the report, e.g. a period rounded to the timer
+  std::string console_screen, console_error;  // what an occam program output on its console
   LatencyDistribution latencies;      // every period's latency, for percentiles and jitter
   PeriodObserver* observer = nullptr;  // given each period's row when set
 

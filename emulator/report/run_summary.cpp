@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <utility>
+
 #include <nlohmann/json.hpp>
 
 namespace t800emu::report {
@@ -39,6 +41,18 @@ std::string format_text(const RunSummary& s, Detail detail) {
   if (s.periodic) line(fmt::format("  {} periods of {:.0f} us, {:.3f} s emulated", s.periods, s.period_us, s.emulated_s));
   else line(fmt::format("  {:.6f} s emulated", s.emulated_s));
   for (const auto& w : s.warnings) line("  warning: " + w);
+  // an occam program's console, each line indented under its channel's name
+  for (const auto& [name, text] : {std::pair<const char*, const std::string&>{"screen", s.console_screen}, {"error", s.console_error}}) {
+    if (text.empty()) continue;
+    line(fmt::format("  {}:", name));
+    std::size_t start = 0;
+    while (start < text.size()) {
+      const std::size_t end = text.find('\n', start);
+      line("    " + text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+      if (end == std::string::npos) break;
+      start = end + 1;
+    }
+  }
   line("");
   if (!s.levels.empty()) {
     const bool mixed = s.level_timer == "mixed";
@@ -121,6 +135,22 @@ std::string format_json(const RunSummary& s, Detail detail) {
   j["program"] = s.program;
   for (const auto& [key, value] : s.settings) j[key] = value;
   if (!s.warnings.empty()) j["warnings"] = s.warnings;
+  // bytes, read as Latin-1 (JSON strings are UTF-8)
+  const auto latin1 = [](const std::string& bytes) {
+    std::string out;
+    for (const char ch : bytes) {
+      const auto b = static_cast<unsigned char>(ch);
+      if (b < 0x80) {
+        out.push_back(ch);
+      } else {
+        out.push_back(static_cast<char>(0xC0 | (b >> 6)));
+        out.push_back(static_cast<char>(0x80 | (b & 0x3F)));
+      }
+    }
+    return out;
+  };
+  if (!s.console_screen.empty()) j["screen"] = latin1(s.console_screen);
+  if (!s.console_error.empty()) j["error"] = latin1(s.console_error);
   j["period_us"] = s.period_us;
   j["periods"] = s.periods;
   j["level_timer"] = s.level_timer;

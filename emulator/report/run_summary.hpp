@@ -56,6 +56,7 @@ struct RunSummary {
   std::string description;   // the program's reading in words: "REAL32, trig once, parameters as VAL"
   std::vector<std::pair<std::string, std::string>> settings;  // the same as keys: precision, trig, ...
   std::vector<std::string> warnings;  // e.g. a period the timer cannot keep exactly
+  std::string console_screen, console_error;  // an occam program's output (PROGRAM occam)
   bool periodic = true;
   double period_us = 1000;   // the period kept (whole ticks of the timer the program waits on)
   std::uint64_t periods = 0;

@@ -118,6 +118,8 @@ report::RunSummary summarise(const net::Topology& topology, const Resolved& s, n
     r.settings = s.controller->settings(s.values);
   }
   r.warnings = record.warnings;
+  r.console_screen = record.console_screen;
+  r.console_error = record.console_error;
   r.periodic = s.program->periodic;
   r.period_us = record.period.ps() > 0 ? record.period.as_us() : s.period_s * 1e6;
   r.periods = record.periods;

@@ -15,6 +15,8 @@ ran=0
 for f in "$dir"/example*.top; do
   [ -e "$f" ] || continue
   grep -q '^PROGRAM ' "$f" && grep -q 'NODE ' "$f" || continue  # whole examples, not syntax fragments
+  # an occam program's source lies beside its topology (docs/examples/occam; tests/occam2 runs them)
+  grep -q '^PROGRAM occam' "$f" && continue
   if ! "$bin" run "$f" --periods 3 > "$dir/out" 2>&1; then
     echo "example $(basename "$f") of $page does not run:"; cat "$f"; cat "$dir/out"; exit 1
   fi

@@ -104,3 +104,35 @@ add_test(NAME occam2.run.wrong_entry
 add_test(NAME occam2.run.bad_option
          COMMAND ${EXPECT_CHECK} 2 "^t800emu: error: --priority 'middle': expected low or high$"
                  ${T800EMU_BIN} run ${SHIPPED_DIR}/sieve.occ --priority middle)
+
+# occam programs configured onto networks (PROGRAM occam, docs/topology-format.md "occam
+# programs"): the example runs on three T800s, and each way a configuration can be wrong is
+# reported at its line.
+set(CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config)
+add_test(NAME occam2.config.squares_on_three_nodes
+         COMMAND ${EXPECT_EXIT} 0 -o "^    100$" -o "^link cpu.1..link2 -> cpu.2..link1 at 20 Mbit/s: 44 bytes"
+                 -- ${T800EMU_BIN} run ${PROJECT_SOURCE_DIR}/docs/examples/occam/squares.top)
+add_test(NAME occam2.config.line_screen_in_json
+         COMMAND sh -c "\"$0\" run \"$1\" --format json | grep -q '\"screen\": \"123\"'" ${T800EMU_BIN} ${CONFIG_DIR}/line.top)
+add_test(NAME occam2.config.one_node COMMAND ${EXPECT_EXIT} 0 -o "^    123$" -- ${T800EMU_BIN} run ${CONFIG_DIR}/one_node.top)
+add_test(NAME occam2.config.unplaced
+         COMMAND ${EXPECT_EXIT} 2 -e "unplaced\\.top:4:9: error: sink \\(the PAR's component at .*pipe\\.occ:25:5\\) is not PLACEd: PLACE sink ON <node>$"
+                 -- ${T800EMU_BIN} run ${CONFIG_DIR}/unplaced.top)
+add_test(NAME occam2.config.unknown
+         COMMAND ${EXPECT_EXIT} 2 -e "unknown\\.top:10:1: error: the occam program has no component printer, expected one of source, relay, sink$"
+                 -- ${T800EMU_BIN} run ${CONFIG_DIR}/unknown.top)
+add_test(NAME occam2.config.no_link
+         COMMAND ${EXPECT_EXIT} 2 -e "no_link\\.top:7:1: error: channel a from source to relay: no free link joins their nodes"
+                 -- ${T800EMU_BIN} run ${CONFIG_DIR}/no_link.top)
+add_test(NAME occam2.config.no_file
+         COMMAND ${EXPECT_EXIT} 2 -e "no_file\\.top:2:9: error: PROGRAM occam needs PARAM file = NAME\\.occ"
+                 -- ${T800EMU_BIN} run ${CONFIG_DIR}/no_file.top)
+add_test(NAME occam2.config.not_a_configuration
+         COMMAND ${EXPECT_EXIT} 2 -e "not_config\\.top:3:9: error: .*sequential\\.occ:3:3: error: expected a PAR here"
+                 -- ${T800EMU_BIN} run ${CONFIG_DIR}/not_config.top)
+add_test(NAME occam2.config.compile_error
+         COMMAND ${EXPECT_EXIT} 2 -e "bad_occam\\.top:3:14: error: .*bad\\.occ:4:8: error: the value assigned is REAL32, expected INT"
+                 -- ${T800EMU_BIN} run ${CONFIG_DIR}/bad_occam.top)
+add_test(NAME occam2.config.deadlock_across_a_link
+         COMMAND ${EXPECT_EXIT} 1 -e "^  left on cpu.0. \\(low priority\\): waiting for input from channel a over link"
+                 -- ${T800EMU_BIN} run ${CONFIG_DIR}/deadlock.top)

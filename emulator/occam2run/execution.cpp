@@ -23,6 +23,22 @@ namespace {
 
 void run_statement(Ctx& cx, Activation& a, const Process& p);
 
+// A FUNCTION runs without giving the processor up (its code does not wait): one whose loops
+// would run past 2^28 cycles (13 s at 20 MHz) is stopped as a run-time error, not left to run
+// for ever.
+constexpr std::uint64_t kFunctionCycleBudget = std::uint64_t{1} << 28;
+void check_budget(Ctx& cx) {
+  if (cx.proc.pending() > kFunctionCycleBudget) throw t800::RunTimeError("a FUNCTION ran more than 2^28 cycles without ending");
+}
+
+// Replicas of a replicated PAR (or guards of an ALT) beyond this are refused: each is a
+// process (or a guard) the host must hold.
+constexpr std::int64_t kMaxReplicas = 65536;
+
+// A loop's iterations spend their cycles as they go once this many are pending, so that the
+// loop's time passes on the processor (preemption, timeslicing, the time bound).
+constexpr std::uint64_t kSpendEvery = 1000;
+
 // A PROC defined in the same file lies within a few hundred bytes of its call: one pfix
 // (docs/cost-model.md, "PROC calls").
 constexpr std::int64_t kProcCallOffset = 0x40;
@@ -318,6 +334,7 @@ sim::Task par(Ctx& cx, Activation& a, const Process& p) {
       t800::detail::check(base);
       t800::detail::check(count);
       if (count.value() < 0) throw t800::RunTimeError("PAR FOR: negative replicator count");
+      if (count.value() > kMaxReplicas) throw t800::RunTimeError("PAR FOR: more than 65536 replicas");
     });
     const Process& body = *p.body[0];
     const Decl* index = p.replicator->index.get();
@@ -380,6 +397,7 @@ sim::Task alt(Ctx& cx, Activation& a, const Process& p) {
       t800::detail::check(base);
       t800::detail::check(count);
       if (count.value() < 0) throw t800::RunTimeError("ALT FOR: negative replicator count");
+      if (count.value() > kMaxReplicas) throw t800::RunTimeError("ALT FOR: more than 65536 guards");
       const Decl& d = *p.replicator->index;
       index_cell = &a.cell(d.cell);
       index_cell->data = a.storage(d.offset);
@@ -635,6 +653,7 @@ void run_statement(Ctx& cx, Activation& a, const Process& p) {
         for (; loop.more(); loop.next()) {
           write_word(c.data, Prim::Int, loop.index().value());
           run(cx, a, *p.body[0]);
+          check_budget(cx);
         }
         return;
       }
@@ -644,8 +663,12 @@ void run_statement(Ctx& cx, Activation& a, const Process& p) {
       if (!run_if(cx, a, p)) t800::no_condition_true();
       return;
     case ProcessKind::While: {
+      // only a FUNCTION's body runs a loop here (a process's loops run in execute())
       t800::While loop(cx.ws);
-      while (loop.test(eval_cond(cx, a, *p.values[0]))) run(cx, a, *p.body[0]);
+      while (loop.test(eval_cond(cx, a, *p.values[0]))) {
+        run(cx, a, *p.body[0]);
+        check_budget(cx);
+      }
       return;
     }
     case ProcessKind::Case: {
@@ -725,6 +748,7 @@ sim::Task execute(Ctx& cx, Activation& a, const Process& p) {
     case ProcessKind::Alt: co_await alt(cx, a, p); co_return;
     case ProcessKind::Seq:
       if (p.replicator) {
+        cx.at(p.pos);
         Word base(0), count(0);
         at_statement(cx, p.pos, [&] {
           base = eval_word(cx, a, *p.replicator->base);
@@ -739,7 +763,10 @@ sim::Task execute(Ctx& cx, Activation& a, const Process& p) {
         c.slot = loop->index().slot();
         for (; loop->more(); loop->next()) {
           write_word(c.data, Prim::Int, loop->index().value());
-          co_await execute(cx, a, *p.body[0]);
+          const Process& body = *p.body[0];
+          if (body.waits) co_await execute(cx, a, body);
+          else at_statement(cx, body.pos, [&] { run(cx, a, body); });
+          if (cx.proc.pending() >= kSpendEvery) co_await cx.proc.spend();
         }
         co_return;
       }
@@ -771,12 +798,16 @@ sim::Task execute(Ctx& cx, Activation& a, const Process& p) {
       co_return;
     }
     case ProcessKind::While: {
+      cx.at(p.pos);
       t800::While loop(cx.ws);
       for (;;) {
         bool go = false;
         at_statement(cx, p.pos, [&] { go = loop.test(eval_cond(cx, a, *p.values[0])); });
         if (!go) break;
-        co_await execute(cx, a, *p.body[0]);
+        const Process& body = *p.body[0];
+        if (body.waits) co_await execute(cx, a, body);
+        else at_statement(cx, body.pos, [&] { run(cx, a, body); });
+        if (cx.proc.pending() >= kSpendEvery) co_await cx.proc.spend();
       }
       co_return;
     }

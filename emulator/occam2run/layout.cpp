@@ -13,6 +13,10 @@ using namespace occam2;
 
 namespace {
 
+// A T800 addresses 4 GiB but boards held a few MiB: a program's workspace beyond 64 MiB is a
+// mistake (or a fuzzer's), refused before anything is allocated.
+constexpr std::size_t kMaxWorkspaceBytes = std::size_t{64} << 20;
+
 std::size_t product(const types::Type& t) {
   std::size_t n = 1;
   for (std::int64_t d : t.dims) n *= d > 0 ? static_cast<std::size_t>(d) : 1;
@@ -46,6 +50,11 @@ class Walker {
     current_->storage_bytes = (current_->storage_bytes + 7) / 8 * 8;
     d.offset = current_->storage_bytes;
     current_->storage_bytes += bytes;
+    if (current_->storage_bytes > kMaxWorkspaceBytes) {
+      diagnostics_.error(ErrorClass::Unsupported, d.pos,
+                         "the names declared here and before it in this workspace take more than 64 MiB, expected a program "
+                         "whose data fits a T800's memory");
+    }
     words_ = static_cast<std::uint16_t>(words_ + Layout::words(d, spec));
     current_->frame_words = std::max(current_->frame_words, words_);
   }
@@ -150,7 +159,7 @@ class Walker {
           words_ = static_cast<std::uint16_t>(words_ + 1);  // the count left, after the index
           current_->frame_words = std::max(current_->frame_words, words_);
         }
-        waits = p.kind == ProcessKind::Alt;
+        waits = p.kind == ProcessKind::Alt || (p.kind == ProcessKind::Seq && p.replicator);  // a loop: as WHILE
         for (const auto& b : p.body) waits = process(*b) || waits;
         for (const auto& c : p.choices) {
           specs(c.specs);
@@ -174,8 +183,11 @@ class Walker {
         }
         break;
       case ProcessKind::While:
+        // a loop runs as a process that may wait, so that its time passes as it runs: it can
+        // be preempted or timesliced, and a loop that never ends meets the time bound
         expr(*p.values[0]);
-        waits = process(*p.body[0]);
+        process(*p.body[0]);
+        waits = true;
         break;
       case ProcessKind::Case:
         expr(*p.values[0]);

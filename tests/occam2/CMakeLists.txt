@@ -136,3 +136,15 @@ add_test(NAME occam2.config.compile_error
 add_test(NAME occam2.config.deadlock_across_a_link
          COMMAND ${EXPECT_EXIT} 1 -e "^  left on cpu.0. \\(low priority\\): waiting for input from channel a over link"
                  -- ${T800EMU_BIN} run ${CONFIG_DIR}/deadlock.top)
+# Bad input never hangs: a loop with no way out meets the time bound, one inside a FUNCTION
+# its cycle budget; data no T800 could hold is refused before the run.
+add_test(NAME occam2.run.endless_loop
+         COMMAND ${EXPECT_EXIT} 1 -e "stopped at the time bound of 0\\.5 s emulated" -e "^  loop \\(PROC loop, .*loop\\.occ:3:3\\): running"
+                 -- ${T800EMU_BIN} run ${RUN_DIR}/loop.occ --max-time 0.5)
+add_test(NAME occam2.run.endless_function
+         COMMAND ${EXPECT_EXIT} 1 -e "floop\\.occ:7:7: run-time error: a FUNCTION ran more than 2\\^28 cycles without ending$"
+                 -- ${T800EMU_BIN} run ${RUN_DIR}/floop.occ)
+add_test(NAME occam2.run.too_big
+         COMMAND ${EXPECT_CHECK} 2 "^.*big\\.occ:3:18: error: the names declared here and before it in this workspace take more than 64 MiB, expected a program whose data fits a T800's memory$"
+                 ${T800EMU_BIN} run ${RUN_DIR}/big.occ)
+set_tests_properties(occam2.run.endless_function PROPERTIES TIMEOUT 300)

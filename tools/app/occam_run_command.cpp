@@ -28,7 +28,9 @@ struct Options {
   std::string speed = "20";
   bool external = false;
   int wait = 0;
-  std::optional<double> max_time_s;
+  // A program that never ends (a loop with no way out) stops here, as a failure: 100 s of
+  // emulated time, minutes of T800 work, where the shipped programs take milliseconds.
+  std::optional<double> max_time_s = 100.0;
   std::string report;
 };
 

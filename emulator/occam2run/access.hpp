@@ -4,6 +4,7 @@
 // loads its address, and the word, BOOL and REAL operands the kernel SDK prices are made from it.
 #include <cstdint>
 #include <cstring>
+#include <optional>
 
 #include <boost/container/small_vector.hpp>
 
@@ -28,7 +29,9 @@ struct Loc {
   std::uint16_t slot = 0;
   bool in_workspace = true;  // an array held in the workspace (base `ldlp n`), else `ldl n`
   t800::Cost address{};
-  std::int64_t offset = 0;
+  std::int64_t offset = 0;  // code: elements from `address`; pointer: words from the pointer
+  // code with a constant subscript: the slot of the pointer `address` loads (`ldl p`), if so
+  std::optional<std::uint16_t> pointer_slot;
   int depth = 1;
 
   bool is_array() const { return !dims.empty(); }
@@ -44,7 +47,7 @@ struct Loc {
     using t800::Instr;
     switch (kind) {
       case Kind::local: return Cost::of(is_array() && !in_workspace ? Instr::ldl : Instr::ldlp, slot);
-      case Kind::pointer: return Cost::of(Instr::ldl, slot);
+      case Kind::pointer: return offset == 0 ? Cost::of(Instr::ldl, slot) : Cost::of(Instr::ldl, slot) + Cost::of(Instr::ldnlp, offset);
       case Kind::code: return offset == 0 ? address : address + Cost::of(Instr::ldnlp, offset * static_cast<std::int64_t>(std::max<std::size_t>(1, element_bytes(prim) / 4)));
       case Kind::constant: return Cost::of(Instr::ldc, 0x40) + Cost::of(Instr::ldpi);  // in the constant table
     }

@@ -1,5 +1,6 @@
 #include "emulator/occam2run/execution.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include <fmt/format.h>
@@ -60,6 +61,15 @@ void at_statement(Ctx& cx, Position at, F&& f) {
   }
 }
 
+// The time of `tim ? AFTER t` or of a timer guard: the occam layer's sequence loads a variable
+// (`ldl t`, cost table); the code of any other expression takes the place of that load.
+void charge_time(Ctx& cx, const Word& t) {
+  if (t.kind() == Word::Kind::local) return;
+  cx.ws.charge(t.load());
+  const std::uint64_t ldl = Cost::of(Instr::ldl).cycles();
+  cx.proc.set_pending(cx.proc.pending() >= ldl ? cx.proc.pending() - ldl : 0);
+}
+
 // ------------------------------------------------------------------------------- declarations
 
 struct Mark {
@@ -112,7 +122,7 @@ void declare(Ctx& cx, Activation& a, const Spec& s) {
       if (is_val && is_constant(*s.value)) {
         // folded: a constant in the code
         c.data = a.storage(d.offset);
-        eval_bytes(cx, a, *s.value, c.data);
+        eval_bytes(cx, a, *s.value, c.data, false);
         c.dims.assign(s.value->type.dims.begin(), s.value->type.dims.end());
         c.reach = Reach::constant;
         return;
@@ -130,16 +140,23 @@ void declare(Ctx& cx, Activation& a, const Spec& s) {
       }
       const ExprKind k = s.value->kind;
       const bool variable = k == ExprKind::Name || k == ExprKind::Subscript || k == ExprKind::Slice;
-      if (is_val && !variable && !d.type.is_array()) {
-        // VAL T x IS e: e's value in a new local (occ21 copies it)
+      // VAL T x IS e: e's value in a new local (occ21 copies it), for an expression and for an
+      // element whose address is computed; a whole variable or a constant-index element is
+      // just a name for it
+      const bool computed = variable && k != ExprKind::Name && !d.type.is_array() && s.kind == SpecKind::Abbreviation &&
+                            locate(cx, a, *s.value).kind == Loc::Kind::code;
+      if (is_val && !d.type.is_array() && (!variable || computed)) {
         c.data = a.storage(d.offset);
         c.dims.clear();
         c.reach = Reach::local;
+        c.in_workspace = true;
         c.slot = cx.ws.allocate(Layout::words(d, &s));
-        std::vector<std::byte> tmp(16);
-        eval_bytes(cx, a, *s.value, tmp.data());
-        std::memcpy(c.data, tmp.data(), element_bytes(d.type.prim));
-        cx.ws.charge(Cost::of(Instr::stl, c.slot));
+        Loc dst;
+        dst.data = c.data;
+        dst.prim = d.type.prim;
+        dst.kind = Loc::Kind::local;
+        dst.slot = c.slot;
+        assign_to(cx, a, dst, *s.value);
         return;
       }
       const Loc l = locate(cx, a, *s.value);
@@ -159,8 +176,18 @@ void declare(Ctx& cx, Activation& a, const Spec& s) {
       if (l.kind == Loc::Kind::local || l.kind == Loc::Kind::constant || l.kind == Loc::Kind::pointer) {
         // a name for the same variable: no code
         c.slot = l.slot;
+        c.offset = l.kind == Loc::Kind::pointer ? l.offset : 0;
         c.in_workspace = l.in_workspace;
         c.reach = l.kind == Loc::Kind::local ? Reach::local : l.kind == Loc::Kind::pointer ? Reach::pointer : Reach::constant;
+        return;
+      }
+      if (l.pointer_slot && !l.is_array() && element_bytes(l.prim) >= 4 && element_bytes(l.prim) % 4 == 0) {
+        // an element at a constant subscript of a vector-space array: a name for it, reached
+        // as `ldl p; ldnl k` (costed_array.hpp: no code)
+        c.slot = *l.pointer_slot;
+        c.offset = l.offset * static_cast<std::int64_t>(element_bytes(l.prim) / 4);
+        c.reach = Reach::pointer;
+        c.in_workspace = false;
         return;
       }
       // an element or slice: its address in a new slot (`...; stl y`)
@@ -381,7 +408,7 @@ sim::Task alt(Ctx& cx, Activation& a, const Process& p) {
       case GuardKind::Timer: {
         const Word t = eval_word(cx, a, *alt.guard->values[0]);
         t800::detail::check(t);
-        cx.ws.charge(t.load());
+        charge_time(cx, t);
         guards.push_back(occam::Alt::timer_after(static_cast<std::uint32_t>(t.value()), enabled));
         break;
       }
@@ -565,6 +592,36 @@ std::vector<std::vector<std::byte>> call_function(Ctx& cx, Activation& a, const 
 
 namespace {
 
+// A replicated construct's index: its cell, at the slot of the SDK's loop control block.
+Cell& bind_index(Activation& a, const Decl& d, std::uint16_t slot) {
+  Cell& c = a.cell(d.cell);
+  c.data = a.storage(d.offset);
+  c.reach = Reach::local;
+  c.slot = slot;
+  return c;
+}
+
+// CASE: the tests that find the selector's option (control_flow.hpp's case_of), charged.
+const Option& choose_option(Ctx& cx, Activation& a, const Process& p) {
+  const Word s = eval_word(cx, a, *p.values[0]);
+  std::vector<std::vector<std::int32_t>> branches;
+  std::vector<std::size_t> option_of;
+  bool has_else = false;
+  std::size_t else_index = 0;
+  for (std::size_t i = 0; i < p.options.size(); ++i) {
+    if (p.options[i].is_else) {
+      has_else = true;
+      else_index = i;
+      continue;
+    }
+    auto& v = branches.emplace_back();
+    for (std::int64_t x : p.options[i].values) v.push_back(static_cast<std::int32_t>(x));
+    option_of.push_back(i);
+  }
+  const std::size_t chosen = t800::detail::case_of(cx.ws, s, branches, has_else);
+  return p.options[chosen < option_of.size() ? option_of[chosen] : else_index];
+}
+
 // An IF's choices in turn (a nested IF's among them): false if no condition holds.
 bool run_if(Ctx& cx, Activation& a, const Process& p) {
   if (p.replicator) {
@@ -572,10 +629,7 @@ bool run_if(Ctx& cx, Activation& a, const Process& p) {
     const Word count = eval_word(cx, a, *p.replicator->count);
     const Decl& d = *p.replicator->index;
     t800::SeqFor loop(cx.ws, base, count);
-    Cell& c = a.cell(d.cell);
-    c.data = a.storage(d.offset);
-    c.reach = Reach::local;
-    c.slot = loop.index().slot();
+    Cell& c = bind_index(a, d, loop.index().slot());
     for (; loop.more(); loop.next()) {
       write_word(c.data, Prim::Int, loop.index().value());
       const Choice& ch = p.choices[0];
@@ -623,8 +677,40 @@ void run_statement(Ctx& cx, Activation& a, const Process& p) {
           std::memcpy(l.data, results[i].data(), l.is_array() ? l.bytes() : element_bytes(l.prim));
           cx.ws.charge(l.kind == Loc::Kind::local ? Cost::of(Instr::stl, l.slot) : l.base() + Cost::of(Instr::stnl, 0));
         }
+      } else if (std::all_of(p.targets.begin(), p.targets.end(), [](const ExprPtr& t) {
+                   return !t->type.is_array() && (types::is_integer(t->type.prim) || t->type.prim == Prim::Bool) &&
+                          t->type.prim != Prim::Int64;
+                 })) {
+        // a, b := x, y of words: occ21 loads every value, then stores them last first, what the
+        // single assignments cost (costed_int.hpp's assign); the values all taken first
+        std::vector<Word> values;
+        for (const auto& v : p.values) {
+          if (v->type.prim == Prim::Bool) {
+            const Cond c = eval_cond(cx, a, *v);
+            t800::detail::check(c);
+            values.push_back(Word::code(&cx.ws, c.value() ? 1 : 0, c.is_constant() ? Cost::of(Instr::ldc, c.value() ? 1 : 0) : c.as_value(), 1,
+                                        t800::WordType::int32));
+          } else {
+            values.push_back(eval_word(cx, a, *v));
+          }
+        }
+        for (const Word& w : values) t800::detail::check(w);
+        for (std::size_t i = 0; i < p.targets.size(); ++i) {
+          const Loc l = locate(cx, a, *p.targets[i]);
+          const Word& w = values[i];
+          if (p.targets[i]->type.prim == Prim::Byte && (w.value() < 0 || w.value() > 255)) throw t800::RunTimeError("BYTE out of range");
+          const bool byte = byte_sized(l.prim);
+          Cost store;
+          switch (l.kind) {
+            case Loc::Kind::local: store = Cost::of(Instr::stl, l.slot); break;
+            case Loc::Kind::pointer: store = Cost::of(Instr::ldl, l.slot) + (byte ? Cost::of(Instr::sb) : Cost::of(Instr::stnl, l.offset)); break;
+            default: store = l.address + (byte ? Cost::of(Instr::sb) : Cost::of(Instr::stnl, l.offset)); break;
+          }
+          cx.ws.charge(w.load() + store);
+          write_word(l.data, l.prim, w.value());
+        }
       } else {
-        // a, b := x, y: every value first (into temporaries), then the stores
+        // a, b := x, y of REALs or arrays: every value first (into temporaries), then the stores
         std::vector<std::vector<std::byte>> values;
         for (const auto& v : p.values) {
           auto& out = values.emplace_back(std::max<std::size_t>(16, item_bytes(v->type)));
@@ -646,10 +732,7 @@ void run_statement(Ctx& cx, Activation& a, const Process& p) {
         const Word count = eval_word(cx, a, *p.replicator->count);
         const Decl& d = *p.replicator->index;
         t800::SeqFor loop(cx.ws, base, count);
-        Cell& c = a.cell(d.cell);
-        c.data = a.storage(d.offset);
-        c.reach = Reach::local;
-        c.slot = loop.index().slot();
+        Cell& c = bind_index(a, d, loop.index().slot());
         for (; loop.more(); loop.next()) {
           write_word(c.data, Prim::Int, loop.index().value());
           run(cx, a, *p.body[0]);
@@ -672,23 +755,7 @@ void run_statement(Ctx& cx, Activation& a, const Process& p) {
       return;
     }
     case ProcessKind::Case: {
-      const Word s = eval_word(cx, a, *p.values[0]);
-      std::vector<std::vector<std::int32_t>> branches;
-      bool has_else = false;
-      std::size_t else_index = 0;
-      std::vector<std::size_t> option_of;
-      for (std::size_t i = 0; i < p.options.size(); ++i) {
-        if (p.options[i].is_else) {
-          has_else = true;
-          else_index = i;
-          continue;
-        }
-        auto& v = branches.emplace_back();
-        for (std::int64_t x : p.options[i].values) v.push_back(static_cast<std::int32_t>(x));
-        option_of.push_back(i);
-      }
-      const std::size_t chosen = t800::detail::case_of(cx.ws, s, branches, has_else);
-      const Option& o = p.options[chosen < option_of.size() ? option_of[chosen] : else_index];
+      const Option& o = choose_option(cx, a, p);
       const Mark m = mark(cx, a);
       declare_all(cx, a, o.specs);
       run(cx, a, *o.process);
@@ -739,7 +806,7 @@ sim::Task execute(Ctx& cx, Activation& a, const Process& p) {
       at_statement(cx, p.pos, [&] {
         t = eval_word(cx, a, *p.values[0]);
         t800::detail::check(t);
-        cx.ws.charge(t.load());
+        charge_time(cx, t);
       });
       co_await occam::Timer::wait_after(cx.proc, static_cast<std::uint32_t>(t.value()));
       co_return;
@@ -757,10 +824,7 @@ sim::Task execute(Ctx& cx, Activation& a, const Process& p) {
         const Decl& d = *p.replicator->index;
         std::unique_ptr<t800::SeqFor> loop;
         at_statement(cx, p.pos, [&] { loop = std::make_unique<t800::SeqFor>(cx.ws, base, count); });
-        Cell& c = a.cell(d.cell);
-        c.data = a.storage(d.offset);
-        c.reach = Reach::local;
-        c.slot = loop->index().slot();
+        Cell& c = bind_index(a, d, loop->index().slot());
         for (; loop->more(); loop->next()) {
           write_word(c.data, Prim::Int, loop->index().value());
           const Process& body = *p.body[0];
@@ -813,25 +877,7 @@ sim::Task execute(Ctx& cx, Activation& a, const Process& p) {
     }
     case ProcessKind::Case: {
       const Option* o = nullptr;
-      at_statement(cx, p.pos, [&] {
-        const Word s = eval_word(cx, a, *p.values[0]);
-        std::vector<std::vector<std::int32_t>> branches;
-        std::vector<std::size_t> option_of;
-        bool has_else = false;
-        std::size_t else_index = 0;
-        for (std::size_t i = 0; i < p.options.size(); ++i) {
-          if (p.options[i].is_else) {
-            has_else = true;
-            else_index = i;
-            continue;
-          }
-          auto& v = branches.emplace_back();
-          for (std::int64_t x : p.options[i].values) v.push_back(static_cast<std::int32_t>(x));
-          option_of.push_back(i);
-        }
-        const std::size_t chosen = t800::detail::case_of(cx.ws, s, branches, has_else);
-        o = &p.options[chosen < option_of.size() ? option_of[chosen] : else_index];
-      });
+      at_statement(cx, p.pos, [&] { o = &choose_option(cx, a, p); });
       const Mark m = mark(cx, a);
       at_statement(cx, o->pos, [&] { declare_all(cx, a, o->specs); });
       co_await execute(cx, a, *o->process);

@@ -73,6 +73,7 @@ Loc locate(Ctx& cx, Activation& a, const Expr& e) {
       l.prim = e.type.prim;
       l.dims.assign(r.cell->dims.begin(), r.cell->dims.end());
       l.slot = r.slot;
+      l.offset = r.reach == Reach::pointer ? r.cell->offset : 0;
       l.in_workspace = r.cell->in_workspace;
       l.kind = r.reach == Reach::local ? Loc::Kind::local : r.reach == Reach::pointer ? Loc::Kind::pointer : Loc::Kind::constant;
       return l;
@@ -102,8 +103,11 @@ Loc locate(Ctx& cx, Activation& a, const Expr& e) {
           return l;
         }
         l.kind = Loc::Kind::code;
-        l.address = base.kind == Loc::Kind::code ? base.base() : base.base();
+        l.address = base.base();
         l.offset = i * static_cast<std::int64_t>(l.is_array() ? elem / std::max<std::size_t>(1, element_bytes(l.prim)) : 1);
+        if ((base.kind == Loc::Kind::local && !base.in_workspace) || (base.kind == Loc::Kind::pointer && base.offset == 0)) {
+          l.pointer_slot = base.slot;
+        }
         if (l.is_array() || elem < 4) {
           // a sub-array or a byte: its address, computed
           const std::int64_t bytes = i * static_cast<std::int64_t>(elem);
@@ -177,7 +181,7 @@ Word load_word(Ctx& cx, const Loc& l) {
     case Loc::Kind::constant: return Word::constant(v, t);
     case Loc::Kind::local: return Word::local(cx.ws, v, l.slot, t);
     case Loc::Kind::pointer:
-      return Word::code(&cx.ws, v, Cost::of(Instr::ldl, l.slot) + (byte ? Cost::of(Instr::lb) : Cost::of(Instr::ldnl, 0)), 1, t);
+      return Word::code(&cx.ws, v, Cost::of(Instr::ldl, l.slot) + (byte ? Cost::of(Instr::lb) : Cost::of(Instr::ldnl, l.offset)), 1, t);
     case Loc::Kind::code:
       if (byte) return Word::code(&cx.ws, v, l.address + Cost::of(Instr::lb), l.depth, t);
       return Word::code(&cx.ws, v, l.address + Cost::of(Instr::ldnl, l.offset), l.depth, t);
@@ -439,7 +443,9 @@ t800::Operand<F> load_real(const Loc& l) {
   switch (l.kind) {
     case Loc::Kind::constant: return t800::detail::constant_operand(v);
     case Loc::Kind::local: return t800::detail::local_operand(v, l.slot);
-    case Loc::Kind::pointer: return t800::detail::by_reference_operand(v, l.slot);
+    case Loc::Kind::pointer:
+      if (l.offset == 0) return t800::detail::by_reference_operand(v, l.slot);
+      [[fallthrough]];
     case Loc::Kind::code: {
       const Cost address = l.base();
       return {v, t800::Operand<F>::Kind::by_reference, 1, address, address + Cost::of(t800::FpTraits<F>::load)};
@@ -483,8 +489,8 @@ F pass_argument(Ctx& cx, Activation& a, const Expr& x) {
     switch (l.kind) {
       case Loc::Kind::local: cx.ws.op(single ? Instr::ldl : Instr::ldlp, l.slot); break;
       case Loc::Kind::pointer:
-        cx.ws.op(Instr::ldl, l.slot);
-        if (single) cx.ws.op(Instr::ldnl, 0);
+        if (single) cx.ws.charge(Cost::of(Instr::ldl, l.slot) + Cost::of(Instr::ldnl, l.offset));
+        else cx.ws.charge(l.base());
         break;
       case Loc::Kind::code: cx.ws.charge(single ? l.base() + Cost::of(Instr::ldnl, 0) : l.base()); break;
       case Loc::Kind::constant: cx.ws.charge(single ? Cost::of(Instr::ldc, std::bit_cast<std::int32_t>(static_cast<float>(v))) : l.base()); break;
@@ -691,7 +697,7 @@ std::int64_t eval_int64(Ctx& cx, Activation& a, const Expr& e) {
 
 // ----------------------------------------------------------------------------- any as bytes
 
-void eval_bytes(Ctx& cx, Activation& a, const Expr& e, std::byte* out) {
+void eval_bytes(Ctx& cx, Activation& a, const Expr& e, std::byte* out, bool charge) {
   const types::Type& t = e.type;
   if (t.is_array()) {
     if (e.kind == ExprKind::String) {
@@ -704,7 +710,7 @@ void eval_bytes(Ctx& cx, Activation& a, const Expr& e, std::byte* out) {
         for (std::size_t i = 1; i < t.dims.size(); ++i) n *= static_cast<std::size_t>(t.dims[i]);
         return n;
       }();
-      for (std::size_t i = 0; i < e.operands.size(); ++i) eval_bytes(cx, a, *e.operands[i], out + i * each);
+      for (std::size_t i = 0; i < e.operands.size(); ++i) eval_bytes(cx, a, *e.operands[i], out + i * each, charge);
       return;
     }
     const Loc l = locate(cx, a, e);
@@ -712,13 +718,23 @@ void eval_bytes(Ctx& cx, Activation& a, const Expr& e, std::byte* out) {
     return;
   }
   switch (t.prim) {
-    case Prim::Real32: write_as<float>(out, eval_real<float>(cx, a, e).value); return;
-    case Prim::Real64: write_as<double>(out, eval_real<double>(cx, a, e).value); return;
+    case Prim::Real32: {
+      const auto o = eval_real<float>(cx, a, e);
+      if (charge) cx.ws.charge(o.push);
+      write_as<float>(out, o.value);
+      return;
+    }
+    case Prim::Real64: {
+      const auto o = eval_real<double>(cx, a, e);
+      if (charge) cx.ws.charge(o.push);
+      write_as<double>(out, o.value);
+      return;
+    }
     case Prim::Int64: write_as<std::int64_t>(out, eval_int64(cx, a, e)); return;
     case Prim::Bool: {
       const Cond c = eval_cond(cx, a, e);
       t800::detail::check(c);
-      if (!c.is_constant()) cx.ws.charge(c.as_value());
+      if (charge && !c.is_constant()) cx.ws.charge(c.as_value());
       write_word(out, Prim::Bool, c.value() ? 1 : 0);
       return;
     }
@@ -731,7 +747,7 @@ void eval_bytes(Ctx& cx, Activation& a, const Expr& e, std::byte* out) {
     default: {
       const Word w = eval_word(cx, a, e);
       t800::detail::check(w);
-      cx.ws.charge(w.load());
+      if (charge) cx.ws.charge(w.load());
       write_word(out, t.prim, w.value());
       return;
     }
@@ -773,7 +789,7 @@ void assign_word(Ctx& cx, const Loc& l, const Word& w, Prim prim) {
   Cost store;
   switch (l.kind) {
     case Loc::Kind::local: store = Cost::of(Instr::stl, l.slot); break;
-    case Loc::Kind::pointer: store = Cost::of(Instr::ldl, l.slot) + (byte ? Cost::of(Instr::sb) : Cost::of(Instr::stnl, 0)); break;
+    case Loc::Kind::pointer: store = Cost::of(Instr::ldl, l.slot) + (byte ? Cost::of(Instr::sb) : Cost::of(Instr::stnl, l.offset)); break;
     case Loc::Kind::code: store = l.address + (byte ? Cost::of(Instr::sb) : Cost::of(Instr::stnl, l.offset)); break;
     case Loc::Kind::constant: throw std::logic_error("occam2run: assignment to a constant");
   }
@@ -782,6 +798,28 @@ void assign_word(Ctx& cx, const Loc& l, const Word& w, Prim prim) {
 }
 
 }  // namespace
+
+void assign_to(Ctx& cx, Activation& a, const Loc& dst, const Expr& value) {
+  switch (dst.prim) {
+    case Prim::Real32: assign_real(cx, dst, eval_real<float>(cx, a, value)); return;
+    case Prim::Real64: assign_real(cx, dst, eval_real<double>(cx, a, value)); return;
+    case Prim::Bool: {
+      const Cond c = eval_cond(cx, a, value);
+      t800::detail::check(c);
+      assign_word(cx, dst, Word::code(&cx.ws, c.value() ? 1 : 0, c.is_constant() ? Cost::of(Instr::ldc, c.value() ? 1 : 0) : c.as_value(), 1,
+                                      WordType::int32),
+                  Prim::Bool);
+      return;
+    }
+    case Prim::Int64: {
+      const std::int64_t v = eval_int64(cx, a, value);
+      cx.ws.charge(Cost::of(Instr::stl, dst.slot) + Cost::of(Instr::stl, dst.slot + 1));
+      write_as<std::int64_t>(dst.data, v);
+      return;
+    }
+    default: assign_word(cx, dst, eval_word(cx, a, value), dst.prim); return;
+  }
+}
 
 void assign(Ctx& cx, Activation& a, const Expr& target, const Expr& value) {
   const types::Type& t = target.type;

@@ -31,8 +31,11 @@ std::int64_t eval_int64(Ctx& cx, Activation& a, const occam2::Expr& e);
 
 // An expression's value as bytes (any type: what an output sends, a VAL copy holds), its code
 // charged as loading it would be.
-void eval_bytes(Ctx& cx, Activation& a, const occam2::Expr& e, std::byte* out);
+// `charge` false: a constant the compiler folds (a VAL of one), whose value costs no code.
+void eval_bytes(Ctx& cx, Activation& a, const occam2::Expr& e, std::byte* out, bool charge = true);
 
+// A scalar at `dst` (a new local: a VAL's copy) := value, charged.
+void assign_to(Ctx& cx, Activation& a, const Loc& dst, const occam2::Expr& value);
 // target := value (one assignment), charged.
 void assign(Ctx& cx, Activation& a, const occam2::Expr& target, const occam2::Expr& value);
 // Stores a value already computed (an input, a FUNCTION's result) into `target`; charged only

@@ -58,7 +58,7 @@ void Interpreter::prepare(Context& cx, EntryChannels channels) {
       c.data = top_->storage(d.offset);
       c.dims.assign(s->value->type.dims.begin(), s->value->type.dims.end());
       c.reach = Reach::constant;
-      eval_bytes(cx, *top_, *s->value, c.data);
+      eval_bytes(cx, *top_, *s->value, c.data, false);
     }
   }
   const Unit& u = layout_.of(*entry_);

@@ -60,6 +60,7 @@ struct Cell {
   std::byte* data = nullptr;             // the value (an array's first element)
   boost::container::small_vector<std::int64_t, 3> dims;  // an array's dimensions, outermost first (open ones known now)
   std::uint16_t slot = 0;                // its workspace slot (or its pointer's)
+  std::int64_t offset = 0;               // a pointer's element, in words (`ldl p; ldnl k`)
   Reach reach = Reach::local;
   bool in_workspace = true;              // an array of up to 8 bytes; a larger one is in vector space
 };

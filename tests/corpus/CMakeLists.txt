@@ -86,7 +86,7 @@ corpus_file(negative_replicator_count.top 2 15 "replicator count -1 is negative"
 corpus_file(too_many_places.top 3 3 "more than 16384 processes placed")
 
 # ---------------------------------------------------------------- programs and parameters
-corpus_file(unknown_program.top 3 9 "unknown program 'hypercube' \\(expected one of: single, pipeline, farm\\)")
+corpus_file(unknown_program.top 3 9 "unknown program 'hypercube' \\(expected one of: single, pipeline, farm, occam\\)")
 corpus_file(unknown_process.top 3 1 "program single has no process 'ctrl' \\(it has: controller\\)")
 corpus_file(second_program.top 3 1 "second PROGRAM line \\(the first is at line 2\\)")
 corpus_file(duplicate_param.top 5 7 "PARAM periods is already set at line 4")

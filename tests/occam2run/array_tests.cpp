@@ -105,11 +105,11 @@ TEST_CASE("Abbreviation of an element with a constant subscript names the elemen
   check_value({"", kVector, kFill, "INT y IS v[2]:\ny := x\n", print("v[2]")}, "7 ");
 }
 
-// Disagreement: costed_array.hpp says `y IS a[k]` with a constant k "is just a name for the
-// element (no code)", so y := x is `ldl x; ldl v; stnl 2` (6); the interpreter stores the
-// element's address in a new slot (`ldl v; ldnlp 2; stl y`, 4) and writes through it
-// (`ldl x; ldl y; stnl 0`, 6): 10.
-TEST_CASE("Abbreviation of an element with a constant subscript costs nothing", "[!shouldfail]") {
+// costed_array.hpp: `y IS a[k]` with a constant k "is just a name for the element (no code)",
+// so y := x is `ldl x; ldl v; stnl 2` (6), not the element's address stored in a new slot
+// (`ldl v; ldnlp 2; stl y`, 4) and written through (`ldl x; ldl y; stnl 0`, 6), 10, as the
+// interpreter first charged it.
+TEST_CASE("Abbreviation of an element with a constant subscript costs nothing") {
   check_cycles({"", kVector, kFill, "INT y IS v[2]:\ny := x\n", ""}, lx + lv + cyc(Instr::stnl, 2));
 }
 
@@ -125,10 +125,10 @@ TEST_CASE("VAL abbreviation of a constant has its value and of an expression is 
   check({"", decls, setup, "VAL INT z IS a:\nx := z + 1\n", print("x")}, "8 ", la + cyc(Instr::adc, 1) + stl_x);
 }
 
-// Disagreement: a folded VAL's declaration is no code ("a VAL of a constant is a constant in
-// the code", docs/cost-model.md "occam 2 programs"), so x := a + k is `ldl a; adc 10; stl x`
-// (4); the interpreter charges the constant's `ldc 10` where the VAL is declared: 5.
-TEST_CASE("VAL abbreviation of a constant is folded and its declaration costs nothing", "[!shouldfail]") {
+// A folded VAL's declaration is no code ("a VAL of a constant is a constant in the code",
+// docs/cost-model.md "occam 2 programs"), so x := a + k is `ldl a; adc 10; stl x` (4). (The
+// interpreter once charged the constant's `ldc 10` where the VAL is declared: 5.)
+TEST_CASE("VAL abbreviation of a constant is folded and its declaration costs nothing") {
   check_cycles({"", "[4]INT v:\nINT i, x, a, b:\n", "a, b := 7, 3\n", "VAL INT k IS 10:\nx := a + k\n", ""},
                cyc(Instr::ldl, 3) + cyc(Instr::adc, 10) + cyc(Instr::stl, 2));
 }
@@ -142,11 +142,11 @@ TEST_CASE("VAL abbreviation of an element with a variable subscript has the elem
   check_value({"", kValDecls, kValFill, "VAL INT e IS v[i]:\nx := e + e\n", print("x")}, "40 ");
 }
 
-// Disagreement: costed_array.hpp says `VAL INT z IS a[i]:` is z := a[i] (occ21 copies the value
-// to a local): `...; wsub; ldnl 0; stl e` (13), then each use `ldl e`: 13 + 6 = 19. The
-// interpreter keeps the element's address (`...; wsub; stl e`, 11) and reads through it each use
-// (`ldl e; ldnl 0`, 4): 11 + 10 = 21.
-TEST_CASE("VAL abbreviation of an element with a variable subscript copies the element to a local", "[!shouldfail]") {
+// costed_array.hpp: `VAL INT z IS a[i]:` is z := a[i] (occ21 copies the value to a local):
+// `...; wsub; ldnl 0; stl e` (13), then each use `ldl e`: 13 + 6 = 19 (not the element's address
+// kept, `...; wsub; stl e`, 11, and read through at each use, `ldl e; ldnl 0`: 21, as the
+// interpreter first charged it).
+TEST_CASE("VAL abbreviation of an element with a variable subscript copies the element to a local") {
   // e at slot 5, after v, i, x, a, b
   const std::int64_t copy = element + cyc(Instr::ldnl, 0) + cyc(Instr::stl, 5);
   check_cycles({"", kValDecls, kValFill, "VAL INT e IS v[i]:\nx := e + e\n", ""},

@@ -131,10 +131,9 @@ TEST_CASE("ALT precondition FALSE never selects its guard") {
 
 // The time of a timer guard or a delay: `ldl t` is part of the enable and disable sequences
 // (enbt takes the time in B, dist in A) and of `ldl t; tin` (docs/cost-model.md, "Channels,
-// ALT, timers, PAR": enable timer guard 12, tim ? AFTER t 7 / 33). The interpreter charges the
-// time's load once more before them (execution.cpp: `cx.ws.charge(t.load())` in the timer guard
-// and in the delay), 2 cycles for a variable: each disagreement below is those 2 cycles. For an
-// expression time (t PLUS 100) the expression's code stands where `ldl t` is.
+// ALT, timers, PAR": enable timer guard 12, tim ? AFTER t 7 / 33). For an expression time
+// (t PLUS 100) the expression's code stands where `ldl t` is. (The interpreter once charged the
+// time's load again before them, 2 cycles more: these tests found it.)
 namespace {
 const std::string kTimerDecls = "TIMER tim:\nINT t, x:\n";  // TIMER takes no slot; t at 0, x at 1
 const std::string kTimerAlt = "ALT\n  tim ? AFTER t\n    x := 1\n";
@@ -144,7 +143,7 @@ TEST_CASE("ALT with a timer guard whose time is past chooses it") {
   check_value({"", kTimerDecls, "tim ? t\nt := t MINUS 5\n", kTimerAlt, print("x")}, "1 ");
 }
 
-TEST_CASE("ALT with a timer guard whose time is past is talt, enbt, taltwt, dist, altend", "[!shouldfail]") {
+TEST_CASE("ALT with a timer guard whose time is past is talt, enbt, taltwt, dist, altend") {
   const std::int64_t alt = cyc(Instr::talt) + enbt + cyc(Instr::taltwt_ready) + dist + cyc(Instr::altend);
   CHECK(alt == 5 + 12 + 16 + 28 + 5);
   check_cycles({"", kTimerDecls, "tim ? t\nt := t MINUS 5\n", kTimerAlt, ""}, alt + cyc(Instr::ldc, 1) + cyc(Instr::stl, 1));
@@ -157,7 +156,7 @@ TEST_CASE("ALT with a timer guard that waits for its time chooses it after the t
   CHECK(r.end_cycles > 2000);
 }
 
-TEST_CASE("ALT with a timer guard that waits for its time deschedules in taltwt", "[!shouldfail]") {
+TEST_CASE("ALT with a timer guard that waits for its time deschedules in taltwt") {
   const std::int64_t alt = cyc(Instr::talt) + enbt + cyc(Instr::taltwt_wait) + dist + cyc(Instr::altend);
   check_cycles({"", kTimerDecls, "tim ? t\nt := t PLUS 100\n", kTimerAlt, ""}, alt + cyc(Instr::ldc, 1) + cyc(Instr::stl, 1));
 }
@@ -166,7 +165,7 @@ TEST_CASE("Timer input tim ? t is ldtimer, stl t") {
   check_cycles({"", "TIMER tim:\nINT t:\n", "", "tim ? t\n", ""}, cyc(Instr::ldtimer) + cyc(Instr::stl, 0));
 }
 
-TEST_CASE("Timer delay tim ? AFTER t with the time past is ldl t, tin", "[!shouldfail]") {
+TEST_CASE("Timer delay tim ? AFTER t with the time past is ldl t, tin") {
   // INT t, u: u is 5 ticks before now
   check_cycles({"", "TIMER tim:\nINT t, u:\n", "tim ? t\nu := t MINUS 5\n", "tim ? AFTER u\n", ""},
                cyc(Instr::ldl, 1) + cyc(Instr::tin_past));
@@ -182,7 +181,7 @@ TEST_CASE("Timer delay tim ? AFTER t PLUS 100 waits until the timer is after it"
   check_value(kDelay, "101 ");
 }
 
-TEST_CASE("Timer delay tim ? AFTER t PLUS 100 is the time's code and tin, which waits", "[!shouldfail]") {
+TEST_CASE("Timer delay tim ? AFTER t PLUS 100 is the time's code and tin, which waits") {
   // the time is t0 PLUS 100: `ldc 100; ldl t0; bsub` (S8: the constant first), then tin
   check_cycles(kDelay, cyc(Instr::ldc, 100) + cyc(Instr::ldl, 0) + cyc(Instr::bsub) + cyc(Instr::tin_wait));
 }

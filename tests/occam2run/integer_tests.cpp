@@ -157,11 +157,8 @@ TEST_CASE("BOOL values of comparisons, NOT, AND and OR are the leaf codes of doc
 }
 
 TEST_CASE("INT multiple assignment takes every value before it stores any") {
-  // docs/cost-model.md "occam 2 programs": each value's code and a stl to a temporary, then for
-  // each target an ldl of it and the target's store (the interpreter's choice; occ21 keeps up to
-  // three words in the registers, S13: `ldl b; ldl a; stl b; stl a`, 6). The temporaries lie
-  // beyond the live slots (3 here): at 4 and 5.
-  const std::int64_t cycles = cyc(Instr::ldl, b) + cyc(Instr::stl, 4) + cyc(Instr::ldl, a) + cyc(Instr::stl, 5) +
-                              cyc(Instr::ldl, 4) + cyc(Instr::stl, a) + cyc(Instr::ldl, 5) + cyc(Instr::stl, b);
+  // costed_int.hpp's assign and docs/cost-model.md S13: occ21 loads every value, then stores
+  // them last first: `ldl b; ldl a; stl b; stl a`, what the single assignments cost.
+  const std::int64_t cycles = cyc(Instr::ldl, b) + cyc(Instr::stl, a) + cyc(Instr::ldl, a) + cyc(Instr::stl, b);
   check({"", kXab, "a, b := 1, 2\n", "a, b := b, a\n", print("a") + print("b")}, "2 1 ", cycles);
 }

@@ -70,13 +70,13 @@ TEST_CASE("REAL32 with constants uses the constant table and x times or divided 
   check_value({"", decls, setup, "z := x\n", shown}, "1500 ");
 }
 
-// Disagreement: docs/cost-model.md rule 11 (and Real::operator= of costed.hpp): x := y, both
-// variables, is `ldl y; stl x` per word, 3 for REAL32 and 6 for REAL64. The interpreter loads
-// and stores through the FPU, `ldlp y; fpldnl; ldlp x; fpstnl; fpchkerr`: 10 and 12.
-TEST_CASE("REAL32 copy of a variable is ldl, stl", "[!shouldfail]") {
+// docs/cost-model.md rule 11 (and Real::operator= of costed.hpp): x := y, both variables, is
+// `ldl y; stl x` per word, 3 for REAL32 and 6 for REAL64 (not through the FPU, `ldlp y; fpldnl;
+// ldlp x; fpstnl; fpchkerr`, 10 and 12, as the interpreter first charged it).
+TEST_CASE("REAL32 copy of a variable is ldl, stl") {
   check_cycles({"", "REAL32 x, y, z:\n", "x := 1.5(REAL32)\n", "z := x\n", ""}, cyc(Instr::ldl, 0) + cyc(Instr::stl, 2));
 }
-TEST_CASE("REAL64 copy of a variable is ldl, stl for each word", "[!shouldfail]") {
+TEST_CASE("REAL64 copy of a variable is ldl, stl for each word") {
   check_cycles({"", "REAL64 x, y, z:\n", "x := 1.5(REAL64)\n", "z := x\n", ""},
                cyc(Instr::ldl, 0) + cyc(Instr::stl, 4) + cyc(Instr::ldl, 1) + cyc(Instr::stl, 5));
 }

@@ -90,11 +90,10 @@ TEST_CASE("DSIN of a REAL64 variable passes its address and costs the library ca
         library("DSIN", 0.85) + store);
 }
 
-// Disagreement: a VAL of a constant at the top level is a constant in the code (docs/cost-model.md
-// "occam 2 programs": "a VAL of a constant is a constant in the code"); declaring one is no code,
-// so two programs that differ only by an unused `VAL INT n IS 1000:` take the same cycles. The
-// interpreter charges its `ldc 1000` (3 cycles) when the program starts (Interpreter::start).
-TEST_CASE("A top-level VAL of a constant costs nothing", "[!shouldfail]") {
+// A VAL of a constant at the top level is a constant in the code (docs/cost-model.md "occam 2
+// programs"); declaring one is no code, so two programs that differ only by an unused `VAL INT
+// n IS 1000:` take the same cycles. (The interpreter once charged its `ldc 1000`, 3 cycles.)
+TEST_CASE("A top-level VAL of a constant costs nothing") {
   const std::string main = "PROC main (CHAN OF BYTE keyboard, screen, error)\n  SKIP\n:\n";
   const Run with = run_source("VAL INT n IS 1000:\n" + main);
   const Run without = run_source(main);

@@ -21,9 +21,29 @@ bool byte_channel(const Decl& d) {
          t.protocol->items[0].type.dims.empty();
 }
 
-sim::Task entry_body(Interpreter::Context& cx, Activation& a, const Spec& entry) {
+// A process's context lives in its coroutine's frame, so that it goes (with its workspace,
+// which counts on its processor's memory map) while the processor is there: at the end, or
+// when the kernel destroys the unfinished frames before the network.
+struct ContextArgs {
+  const Layout* layout;
+  const FileSet* files;
+  WhereaboutsTable* where;
+  std::string routine;
+  const TimerObserver* observer;
+};
+
+sim::Task entry_body(occam::Process& p, t800::MemoryConfig m, t800::CompileOptions o, ContextArgs c, Activation& a, const Spec& entry) {
+  Interpreter::Context cx(p, m, o, *c.layout, *c.files, *c.where, c.routine);
+  cx.timer_observer = c.observer;
   cx.ws.op(t800::Instr::ajw, -static_cast<std::int64_t>(cx.layout.of(entry).frame_words + 1));
   co_await execute(cx, a, *entry.body);
+}
+
+sim::Task component_body(occam::Process& p, t800::MemoryConfig m, t800::CompileOptions o, ContextArgs c, Activation& a,
+                         const Process& call) {
+  Interpreter::Context cx(p, m, o, *c.layout, *c.files, *c.where, c.routine);
+  cx.timer_observer = c.observer;
+  co_await call_proc(cx, a, call);
 }
 
 }  // namespace
@@ -76,11 +96,13 @@ void Interpreter::prepare(Context& cx, EntryChannels channels) {
 
 void Interpreter::start(t800::Processor& cpu, occam::Priority priority, t800::CompileOptions options, EntryChannels channels) {
   occam::Process& p = cpu.create(entry_->names[0]->name, priority);
-  entry_context_ = std::make_unique<Context>(p, cpu.memory(), options, layout_, compilation_.files, where_, entry_->names[0]->name);
-  Context& cx = *entry_context_;
-  cx.timer_observer = &timer_observer_;
-  prepare(cx, channels);
-  cpu.start(p, entry_body(cx, *entry_activation_, *entry_));
+  {
+    // the top level's constants are evaluated without code: a context that charges nothing
+    Context constants(p, t800::MemoryConfig::onchip(), options, layout_, compilation_.files, where_, entry_->names[0]->name);
+    prepare(constants, channels);
+  }
+  cpu.start(p, entry_body(p, cpu.memory(), options, {&layout_, &compilation_.files, &where_, entry_->names[0]->name, &timer_observer_},
+                          *entry_activation_, *entry_));
 }
 
 Interpreter::Configuration Interpreter::configuration() const {
@@ -132,7 +154,6 @@ std::vector<Interpreter::Component> Interpreter::components() const {
 
 namespace {
 
-sim::Task component_body(Interpreter::Context& cx, Activation& a, const Process& call) { co_await call_proc(cx, a, call); }
 
 }  // namespace
 
@@ -213,10 +234,9 @@ void Interpreter::start_placed(const std::vector<Placement>& placements, occam::
   for (std::size_t k = 0; k < parts.size(); ++k) {
     t800::Processor& cpu = *placements[k].cpu;
     occam::Process& p = cpu.create(parts[k].name, placements[k].priority);
-    auto cx = std::make_unique<Context>(p, cpu.memory(), options, layout_, compilation_.files, where_, entry_->names[0]->name);
-    cx->timer_observer = &timer_observer_;
-    cpu.start(p, component_body(*cx, *component_activations_[k], *calls[k]));
-    component_contexts_.push_back(std::move(cx));
+    cpu.start(p, component_body(p, cpu.memory(), options,
+                                {&layout_, &compilation_.files, &where_, entry_->names[0]->name, &timer_observer_},
+                                *component_activations_[k], *calls[k]));
   }
 }
 

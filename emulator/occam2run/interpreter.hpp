@@ -106,10 +106,8 @@ class Interpreter {
   TimerObserver timer_observer_;
   std::unique_ptr<Activation> top_;
   std::unique_ptr<Activation> entry_activation_;
-  std::unique_ptr<Context> entry_context_;
-  // a configuration's components: their contexts and workspaces
-  std::vector<std::unique_ptr<Activation>> component_activations_;
-  std::vector<std::unique_ptr<Context>> component_contexts_;
+  std::unique_ptr<Context> entry_context_;  // a configuration's, on the environment (no memory map)
+  std::vector<std::unique_ptr<Activation>> component_activations_;  // a configuration's components
 
   // The entry's PAR and the specifications before it (a configuration).
   struct Configuration {

@@ -1,6 +1,6 @@
 #!/bin/sh
 # bench-occam.sh [T800EMU]: the occam interpreter's benchmark (not a test). Runs the occam 2-DOF
-# controller every 1 ms for 10000 periods (tools/bench-controller.occ: the shipped controller's
+# controller every 1 ms for 100000 periods (tools/bench-controller.occ: the shipped controller's
 # own workspace and levels, high priority) and the C++ kernel on topologies/single.top for as
 # many periods, each three times, and prints for each the best host time and how much faster
 # than real time it runs: the emulated time over the host time, and the processor's busy time
@@ -8,7 +8,7 @@
 # run: only the ratios compare.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
-periods=10000  # tools/bench-controller.occ's
+periods=100000  # tools/bench-controller.occ's
 bin=${1:-$here/../build/release/tools/t800emu}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/bench-occam.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
@@ -22,7 +22,7 @@ best() {  # best of three wall times of "$@", in seconds
   done
   echo "$b"
 }
-occam_s=$(best sh -c '"$0" run "$1" --priority high --report "$2" </dev/null >/dev/null 2>&1' "$bin" \
+occam_s=$(best sh -c '"$0" run "$1" --priority high --max-time 1000 --report "$2" </dev/null >/dev/null 2>&1' "$bin" \
   "$here/bench-controller.occ" "$tmp/occam.json")
 cpp_s=$(best sh -c '"$0" run "$1" --periods "$2" --format json -o "$3" >/dev/null 2>&1' "$bin" \
   "$here/../topologies/single.top" "$periods" "$tmp/cpp.json")

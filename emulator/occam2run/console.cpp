@@ -9,31 +9,23 @@ Console::Console(std::string keyboard_bytes) : Console(std::move(keyboard_bytes)
 Console::Console(std::string keyboard_bytes, std::string& screen, std::string& error) : keyboard_in_(std::move(keyboard_bytes)) {
   screen_out_.text = &screen;
   error_out_.text = &error;
-  keyboard_.set_transport(&keyboard_in_);
+  keyboard_.set_device(&keyboard_in_);
   keyboard_.set_external_ready(true);  // a byte is always there (an ALT's guard is ready)
-  screen_.set_transport(&screen_out_);
-  error_.set_transport(&error_out_);
+  screen_.set_device(&screen_out_);
+  error_.set_device(&error_out_);
 }
 
-sim::Task Console::Sink::output(occam::Process& p, occam::ChannelBase&, const void* src, std::uint32_t bytes) {
-  p.charge(occam::Operation::output, bytes);
-  co_await p.spend();
-  text->append(static_cast<const char*>(src), bytes);
-}
-sim::Task Console::Sink::input(occam::Process&, occam::ChannelBase& c, void*, std::uint32_t) {
+void Console::Sink::take(const ByteChannel&, const void* src, std::uint32_t bytes) { text->append(static_cast<const char*>(src), bytes); }
+void Console::Sink::give(const ByteChannel& c, void*, std::uint32_t) {
   throw occam::UsageError("input from " + c.name() + ", which is an output of the console");
-  co_return;
 }
 
-sim::Task Console::Source::input(occam::Process& p, occam::ChannelBase&, void* dst, std::uint32_t bytes) {
-  p.charge(occam::Operation::input, bytes);
-  co_await p.spend();
+void Console::Source::give(const ByteChannel&, void* dst, std::uint32_t bytes) {
   auto* out = static_cast<unsigned char*>(dst);
   for (std::uint32_t i = 0; i < bytes; ++i) out[i] = next < text.size() ? static_cast<unsigned char>(text[next++]) : 255;
 }
-sim::Task Console::Source::output(occam::Process&, occam::ChannelBase& c, const void*, std::uint32_t) {
+void Console::Source::take(const ByteChannel& c, const void*, std::uint32_t) {
   throw occam::UsageError("output to " + c.name() + ", which is an input of the console");
-  co_return;
 }
 
 }  // namespace t800emu::occam2run

@@ -2,9 +2,9 @@
 // The program's console: keyboard, screen and error as ideal devices (docs/occam.md,
 // "Running"). A communication with one costs the program its instruction, as with a process
 // already waiting at the other end, and never blocks; the keyboard gives its bytes, then 255
-// for ever; screen and error keep what the program outputs. They are channels with a transport
-// (occam layer), so no device process waits for ever and a program that ends leaves nothing
-// blocked behind it.
+// for ever; screen and error keep what the program outputs. They are channels ending at a
+// device (ByteChannel::Device), not at a process: none waits for ever, so a program that ends
+// leaves nothing blocked behind it.
 #include <cstdint>
 #include <string>
 
@@ -27,19 +27,19 @@ class Console {
   const std::string& error_output() const { return *error_out_.text; }
 
  private:
-  class Sink final : public occam::Transport {
+  class Sink final : public ByteChannel::Device {
    public:
     std::string* text = nullptr;
-    sim::Task output(occam::Process& p, occam::ChannelBase& c, const void* src, std::uint32_t bytes) override;
-    sim::Task input(occam::Process& p, occam::ChannelBase& c, void* dst, std::uint32_t bytes) override;
+    void take(const ByteChannel& c, const void* src, std::uint32_t bytes) override;
+    void give(const ByteChannel& c, void* dst, std::uint32_t bytes) override;
   };
-  class Source final : public occam::Transport {
+  class Source final : public ByteChannel::Device {
    public:
     explicit Source(std::string t) : text(std::move(t)) {}
     std::string text;
     std::size_t next = 0;
-    sim::Task output(occam::Process& p, occam::ChannelBase& c, const void* src, std::uint32_t bytes) override;
-    sim::Task input(occam::Process& p, occam::ChannelBase& c, void* dst, std::uint32_t bytes) override;
+    void take(const ByteChannel& c, const void* src, std::uint32_t bytes) override;
+    void give(const ByteChannel& c, void* dst, std::uint32_t bytes) override;
   };
   std::string own_screen_, own_error_;
   Source keyboard_in_;

@@ -23,7 +23,13 @@ struct Interpreter::Context {
 
   Context(occam::Process& p, t800::MemoryConfig m, t800::CompileOptions o, const Layout& l, const occam2::FileSet& f,
           WhereaboutsTable& w, std::string r)
-      : proc(p), ws(p, m, o), layout(l), files(f), where(w), routine(std::move(r)), me_(&where[&proc]) {
+      : proc(p), ws(p, m, o), layout(l), files(f), where(w), routine(std::move(r)) {
+    // A PAR's first branch runs in its parent's own process: the parent's entry is kept and
+    // given back when the branch's context goes.
+    const auto [it, fresh] = where.try_emplace(&proc);
+    me_ = &it->second;
+    owner_ = fresh;
+    if (!fresh) saved_ = *me_;
     *me_ = {routine, {}};
   }
   // A call: the same process, a new frame.
@@ -34,16 +40,25 @@ struct Interpreter::Context {
   }
   ~Context() {
     if (caller_ != nullptr) me_->proc = caller_->routine;
-    else where.erase(&proc);
+    else if (owner_) where.erase(&proc);
+    else *me_ = saved_;
   }
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
 
   void at(occam2::Position p) { me_->at = p; }
+  // Counts this process's statements that may wait: true every `n`-th (execution.cpp, Unwind).
+  bool unwind_due(std::uint32_t n) {
+    if (++me_->statements < n) return false;
+    me_->statements = 0;
+    return true;
+  }
 
  private:
   Context* caller_ = nullptr;
-  Whereabouts* me_;  // unordered_map entries stay put
+  Whereabouts* me_;     // unordered_map entries stay put
+  bool owner_ = false;  // made the process's entry (else saved_ is what to give back)
+  Whereabouts saved_;
 };
 
 }  // namespace t800emu::occam2run

@@ -40,6 +40,19 @@ constexpr std::int64_t kMaxReplicas = 65536;
 // loop's time passes on the processor (preemption, timeslicing, the time bound).
 constexpr std::uint64_t kSpendEvery = 1000;
 
+// Every this many statements that may wait, a process returns to the kernel and is resumed
+// from its event queue at the same instant. A statement that completes without waiting (a
+// console input, say) hands back to its awaiter by symmetric transfer, which unoptimised builds
+// compile as a call: a run of such statements would grow the stack until it overflows; the
+// hop unwinds it.
+constexpr std::uint32_t kUnwindEvery = 256;
+struct Unwind {
+  sim::Kernel& kernel;
+  bool await_ready() const noexcept { return false; }
+  void await_suspend(std::coroutine_handle<> h) { kernel.resume_at(kernel.now(), h); }
+  void await_resume() const noexcept {}
+};
+
 // A PROC defined in the same file lies within a few hundred bytes of its call: one pfix
 // (docs/cost-model.md, "PROC calls").
 constexpr std::int64_t kProcCallOffset = 0x40;
@@ -781,6 +794,10 @@ sim::Task execute(Ctx& cx, Activation& a, const Process& p) {
   if (!p.waits) {
     at_statement(cx, p.pos, [&] { run(cx, a, p); });
     co_return;
+  }
+  if (cx.unwind_due(kUnwindEvery)) {
+    co_await cx.proc.spend();
+    co_await Unwind{cx.proc.where().kernel()};
   }
   switch (p.kind) {
     case ProcessKind::Stop:

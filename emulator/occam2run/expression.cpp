@@ -520,6 +520,17 @@ t800::Operand<F> predefined_real(Ctx& cx, Activation& a, const Expr& e) {
     cx.ws.charge(arg.push + t800::selector_cost(Instr::fpuabs));
     return stack<F>(cx, v, arg.depth);
   }
+  if (n == "SQRT" || n == "DSQRT") {
+    // the FPU's square root: fpusqrtfirst, steps (2 for REAL32, 5 for REAL64), fpusqrtlast,
+    // each a selector op (t800-timing.md §4; the step counts are a recollection, L)
+    const t800::Operand<F> arg = eval_real<F>(cx, a, x);
+    const F v = std::sqrt(arg.value);  // IEEE 754's correctly rounded root, as the FPU gives it
+    if (arg.kind == t800::Operand<F>::Kind::constant) return t800::detail::constant_operand(v);
+    Cost c = arg.push + t800::selector_cost(Instr::fpusqrtfirst);
+    for (int i = 0; i < (std::is_same_v<F, float> ? 2 : 5); ++i) c += t800::selector_cost(Instr::fpusqrtstep);
+    cx.ws.charge(c + t800::selector_cost(Instr::fpusqrtlast));
+    return stack<F>(cx, v, arg.depth);
+  }
   // SIN, COS, DSIN, DCOS: the maths library's own code, as the C++ kernels call it
   const F v = pass_argument<F>(cx, a, x);
   t800::Fp<F> r = [&] {

@@ -210,7 +210,7 @@ void Interpreter::start_placed(const std::vector<Placement>& placements, occam::
       const Loc l = locate(cfg, *component_activations_[k], *call.values[i]);
       ByteChannel* ch = nullptr;
       std::memcpy(&ch, l.data, sizeof ch);
-      if (ch->transport() != nullptr) continue;  // the console's
+      if (ch->device() != nullptr) continue;  // the console's
       const unsigned flags = use != compilation_.program.formal_use.end() ? use->second[i] : 0u;
       Ends& e = find(ch);
       e.name = ch->name();

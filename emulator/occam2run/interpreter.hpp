@@ -32,6 +32,7 @@ class RunError : public std::runtime_error {
 struct Whereabouts {
   std::string proc;     // the PROC it runs
   occam2::Position at;  // the statement it runs, or waits at
+  std::uint32_t statements = 0;  // statements that may wait, since its last return to the kernel
 };
 using WhereaboutsTable = std::unordered_map<const occam::Process*, Whereabouts>;
 

@@ -5,7 +5,7 @@
 namespace t800emu::occam2run {
 
 namespace {
-constexpr std::array<std::string_view, 6> kCosted = {"SIN", "COS", "DSIN", "DCOS", "ABS", "DABS"};
+constexpr std::array<std::string_view, 8> kCosted = {"SIN", "COS", "DSIN", "DCOS", "ABS", "DABS", "SQRT", "DSQRT"};
 }
 
 bool is_costed_predefined(std::string_view name) {

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,10 +30,22 @@ namespace types = occam2::types;
 std::size_t element_bytes(types::Prim p);
 
 // A channel as the interpreter uses it: a message is a run of bytes; each item of a protocol is
-// one communication, of its own length (occam on the T800: one `in`/`out` per item).
+// one communication, of its own length (occam on the T800: one `in`/`out` per item). A channel
+// may end at an ideal device instead of a process (the console, console.hpp): the instruction's
+// cycles are spent and the device takes or gives the bytes at once, with no coroutine.
 class ByteChannel final : public occam::ChannelBase {
  public:
+  class Device {
+   public:
+    virtual ~Device() = default;
+    virtual void take(const ByteChannel& c, const void* src, std::uint32_t bytes) = 0;  // an output to it
+    virtual void give(const ByteChannel& c, void* dst, std::uint32_t bytes) = 0;        // an input from it
+  };
+
   ByteChannel(std::string name, std::uint32_t largest) : ChannelBase(std::move(name), largest) {}
+  void set_device(Device* d) { device_ = d; }
+  Device* device() const { return device_; }
+
   class Exchange final : public ChannelBase::Exchange {
    public:
     Exchange(ByteChannel& c, occam::Process& p, const void* src, void* dst, std::uint32_t bytes, bool output)
@@ -42,13 +55,52 @@ class ByteChannel final : public occam::ChannelBase {
       dst_ = dst;
     }
   };
-  Exchange out(occam::Process& p, const void* src, std::uint32_t bytes) { return Exchange(*this, p, src, nullptr, bytes, true); }
-  Exchange in(occam::Process& p, void* dst, std::uint32_t bytes) { return Exchange(*this, p, nullptr, dst, bytes, false); }
+  // One communication: the channel's exchange, or the device's.
+  class Transfer {
+   public:
+    Transfer(ByteChannel& c, occam::Process& p, const void* src, void* dst, std::uint32_t bytes, bool output)
+        : c_(c), p_(p), src_(src), dst_(dst), bytes_(bytes), output_(output) {
+      if (c.device_ == nullptr) exchange_.emplace(c, p, src, dst, bytes, output);
+    }
+    bool await_ready() {
+      if (exchange_) return exchange_->await_ready();
+      p_.charge(output_ ? occam::Operation::output : occam::Operation::input, bytes_);
+      if (!p_.spend().await_ready()) return false;
+      move();
+      return true;
+    }
+    std::coroutine_handle<> await_suspend(std::coroutine_handle<> h) {
+      if (exchange_) return exchange_->await_suspend(h);
+      return p_.where().spend(p_, h);
+    }
+    void await_resume() {
+      if (exchange_) exchange_->await_resume();
+      else if (!moved_) move();
+    }
+
+   private:
+    void move() {
+      moved_ = true;
+      if (output_) c_.device_->take(c_, src_, bytes_);
+      else c_.device_->give(c_, dst_, bytes_);
+    }
+    ByteChannel& c_;
+    occam::Process& p_;
+    const void* src_;
+    void* dst_;
+    std::uint32_t bytes_;
+    bool output_;
+    bool moved_ = false;
+    std::optional<Exchange> exchange_;
+  };
+  Transfer out(occam::Process& p, const void* src, std::uint32_t bytes) { return Transfer(*this, p, src, nullptr, bytes, true); }
+  Transfer in(occam::Process& p, void* dst, std::uint32_t bytes) { return Transfer(*this, p, nullptr, dst, bytes, false); }
 
  private:
   // Both ends of a communication agree on its length (the checker proved the protocols match).
   void copy(void* dst, const void* src) const override { std::memcpy(dst, src, length_); }
   std::uint32_t length_ = 0;
+  Device* device_ = nullptr;
 };
 
 // How the compiled code reaches a name (docs/cost-model.md, "occam 2 programs"): a local of the

@@ -31,6 +31,8 @@ enum class Instr : std::uint8_t {
   fpuabs, fpur32tor64, fpur64tor32, fpumulby2, fpudivby2,
   // block move (§2b): 2w+8, w words; the base row is w = 0, the 2w added by the caller
   move_base,
+  // square root, selector ops (§4): REAL32 first, 2 steps, last; REAL64 first, 5 steps, last
+  fpusqrtfirst, fpusqrtstep, fpusqrtlast,
   count
 };
 
@@ -167,6 +169,9 @@ inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> k
     {"fpumulby2", 6, 0, 0, "T4NB §4 (selector op)", 'M'},
     {"fpudivby2", 6, 0, 0, "T4NB §4 (selector op)", 'M'},
     {"move (w = 0)", 9, 2, 0, "T4NB 2w+8 (t800-timing.md §2b) + pfix; the 2w and the words' memory added per move", 'M'},
+    {"fpusqrtfirst", 27, 0, 0, "T4NB §4 (selector op); the step count a square root takes is a recollection (t800-timing.md §4, L)", 'M'},
+    {"fpusqrtstep", 42, 0, 0, "T4NB §4 (selector op)", 'M'},
+    {"fpusqrtlast", 8, 0, 0, "T4NB §4 (selector op)", 'M'},
 }};
 
 constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std::size_t>(i)]; }
@@ -174,7 +179,8 @@ constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std:
 // The table is indexed by Instr: a row out of place would price another instruction.
 static_assert(info(Instr::testerr).name == "testerr" && info(Instr::outword_link).name == "outword (link channel)" && info(Instr::bsub).name == "bsub" &&
               info(Instr::lend_exit).name == "lend (exits)" && info(Instr::fpldnlsn).name == "fpldnlsn" &&
-              info(Instr::fpudivby2).name == "fpudivby2" && info(Instr::move_base).name == "move (w = 0)" && info(Instr::norm_zero).name == "norm (A = B = 0)");
+              info(Instr::fpudivby2).name == "fpudivby2" && info(Instr::move_base).name == "move (w = 0)" &&
+              info(Instr::fpusqrtlast).name == "fpusqrtlast" && info(Instr::norm_zero).name == "norm (A = B = 0)");
 
 // The operand-dependent part of the double-length shifts and of norm (t800-timing.md §2b,
 // [T4NB]), added to their rows' base (n = 0) with Workspace::op_plus. lshl/lshr take n+3 cycles
@@ -300,6 +306,9 @@ constexpr std::int64_t selector_code(Instr i) {
     case Instr::fpur32tor64: return 0x07;
     case Instr::fpur64tor32: return 0x08;
     case Instr::fpuabs: return 0x0B;
+    case Instr::fpusqrtfirst: return 0x01;
+    case Instr::fpusqrtstep: return 0x02;
+    case Instr::fpusqrtlast: return 0x03;
     case Instr::fpudivby2: return 0x11;
     case Instr::fpumulby2: return 0x12;
     default: return 0;

@@ -129,3 +129,15 @@ TEST_CASE("Conversions REAL32 ROUND n and INT TRUNC and INT ROUND and REAL64 of 
   check({"", decls, "d := 1.25(REAL64)\n", "r := REAL32 ROUND d\n", print("INT ROUND (r * 100.0(REAL32))")}, "125 ",
         ld + selector(Instr::fpur64tor32) + store_r);
 }
+
+TEST_CASE("SQRT and DSQRT are the FPU's square-root sequence, 2 steps for REAL32 and 5 for REAL64") {
+  // z := SQRT (x): x pushed, fpusqrtfirst, fpusqrtstep (2 or 5), fpusqrtlast, each `ldc n;
+  // fpentry; op` (t800-timing.md §4), then the checked store. sqrt 2.25 = 1.5, exactly.
+  const std::int64_t steps32 = selector(Instr::fpusqrtfirst) + 2 * selector(Instr::fpusqrtstep) + selector(Instr::fpusqrtlast);
+  const std::int64_t steps64 = selector(Instr::fpusqrtfirst) + 5 * selector(Instr::fpusqrtstep) + selector(Instr::fpusqrtlast);
+  check({"", "REAL32 x, y, z:\n", "x := 2.25(REAL32)\n", "z := SQRT (x)\n", print("INT ROUND (z * 1000.0(REAL32))")}, "1500 ",
+        cyc(Instr::ldlp, 0) + cyc(Instr::fpldnlsn) + steps32 + cyc(Instr::ldlp, 2) + cyc(Instr::fpstnlsn) + cyc(Instr::fpchkerr));
+  // REAL64 x, y, z: slots 0, 2, 4
+  check({"", "REAL64 x, y, z:\n", "x := 2.25(REAL64)\n", "z := DSQRT (x)\n", print("INT ROUND (z * 1000.0(REAL64))")}, "1500 ",
+        cyc(Instr::ldlp, 0) + cyc(Instr::fpldnldb) + steps64 + cyc(Instr::ldlp, 4) + cyc(Instr::fpstnldb) + cyc(Instr::fpchkerr));
+}

@@ -58,11 +58,12 @@ t800::Processor* Network::processor(std::string_view name) {
 
 std::string Network::blocked_processes() const {
   std::string out;
-  auto describe = [&out](const std::string& where, const occam::Process& p) {
+  auto describe = [&](const std::string& where, const occam::Process& p) {
     const auto& w = p.wait_state();
     if (w.kind == occam::WaitState::Kind::running || w.kind == occam::WaitState::Kind::ready) return;
-    out += fmt::format("  {} on {} ({} priority): waiting for {} {}\n", p.name(), where,
-                       occam::to_string(p.priority()), occam::to_string(w.kind), w.describe());
+    const std::string place = source_place_ ? source_place_(p) : std::string();
+    out += fmt::format("  {} on {} ({} priority){}: waiting for {} {}\n", p.name(), where, occam::to_string(p.priority()),
+                       place.empty() ? "" : ", " + place, occam::to_string(w.kind), w.describe());
   };
   for (const auto& cpu : processors_) {
     for (const auto* p : cpu->processes()) describe(cpu->name(), *p);

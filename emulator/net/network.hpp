@@ -1,6 +1,7 @@
 #pragma once
 // A network built from a topology: the kernel, one Processor per NODE, and the environment
 // (sensors, actuators, host). Links join processors in issue 3's model (emulator/link).
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -41,8 +42,11 @@ class Network {
   };
   const std::vector<Connection>& connections() const { return connections_; }
 
-  // Every live process that is not running or ready, with what it waits for.
+  // Every live process that is not running or ready, with what it waits for, and where it is
+  // in its program's source when the program says (an occam program: its PROC and statement).
   std::string blocked_processes() const;
+  using SourcePlace = std::function<std::string(const occam::Process&)>;  // "" if unknown
+  void describe_source_places_with(SourcePlace f) { source_place_ = std::move(f); }
 
   // Hands `probe` (occam/probe.hpp) to every processor, link and the environment; nullptr,
   // the default, turns it off. It only watches: the run's times and reports do not change.
@@ -54,6 +58,7 @@ class Network {
   occam::Environment environment_;
   std::vector<std::unique_ptr<t800::Processor>> processors_;
   std::vector<Connection> connections_;
+  SourcePlace source_place_;
 };
 
 }  // namespace t800emu::net

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <optional>
+#include <stdexcept>
 
 #include <boost/container/small_vector.hpp>
 
@@ -52,6 +53,20 @@ struct Loc {
       case Kind::constant: return Cost::of(Instr::ldc, 0x40) + Cost::of(Instr::ldpi);  // in the constant table
     }
     return {};
+  }
+  // The code that stores the word in A here: stl n, or through the pointer or address (sb for
+  // a byte-sized BYTE or BOOL).
+  t800::Cost word_store(bool byte) const {
+    using t800::Cost;
+    using t800::Instr;
+    const Cost put = byte ? Cost::of(Instr::sb) : Cost::of(Instr::stnl, offset);
+    switch (kind) {
+      case Kind::local: return Cost::of(Instr::stl, slot);
+      case Kind::pointer: return Cost::of(Instr::ldl, slot) + put;
+      case Kind::code: return address + put;
+      case Kind::constant: break;
+    }
+    throw std::logic_error("occam2run: a store to a constant");
   }
 };
 

@@ -53,6 +53,7 @@ ConsoleRun run_on_console(Interpreter& program, const ConsoleSettings& settings)
   r.busy = cpu.busy();
   r.cycles = cpu.clock().cycles_in(r.emulated);
   r.speed = cpu.clock().grade();
+  r.processes = program.process_times();
   program.observe_timer_reads({});
   return r;
 }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "emulator/occam/process.hpp"
 #include "emulator/occam2run/interpreter.hpp"
@@ -32,6 +33,7 @@ struct ConsoleRun {
   sim::Duration busy;         // the processor's busy time
   std::uint64_t cycles = 0;   // emulated time in processor cycles
   std::string speed;          // the clock's grade, "20"
+  std::vector<ProcessTime> processes;  // the CPU time of the program's processes, by where they start
 };
 
 // Runs the interpreter's entry PROC. Throws only what is the emulator's own fault.

@@ -17,31 +17,47 @@ struct Interpreter::Context {
   t800::Workspace ws;
   const Layout& layout;
   const occam2::FileSet& files;
-  WhereaboutsTable& where;
+  ProcessRecords& records;
   std::string routine;  // the PROC or FUNCTION whose body runs here
   const TimerObserver* timer_observer = nullptr;
 
+  // A process's root context: its cycles go to `account` (none for a context that charges
+  // nothing).
   Context(occam::Process& p, t800::MemoryConfig m, t800::CompileOptions o, const Layout& l, const occam2::FileSet& f,
-          WhereaboutsTable& w, std::string r)
-      : proc(p), ws(p, m, o), layout(l), files(f), where(w), routine(std::move(r)) {
+          ProcessRecords& rs, std::string r, ProcessTime* account)
+      : proc(p), ws(p, m, o), layout(l), files(f), records(rs), routine(std::move(r)) {
     // A PAR's first branch runs in its parent's own process: the parent's entry is kept and
-    // given back when the branch's context goes.
-    const auto [it, fresh] = where.try_emplace(&proc);
+    // given back when the branch's context goes, and so is the parent's account.
+    const auto [it, fresh] = records.live.try_emplace(&proc);
     me_ = &it->second;
     owner_ = fresh;
-    if (!fresh) saved_ = *me_;
-    *me_ = {routine, {}};
+    const std::uint64_t now = ProcessRecords::charged(proc);
+    if (!fresh) {
+      settle(now);
+      saved_ = *me_;
+    }
+    *me_ = {routine, {}, 0, account, now};
+    if (account != nullptr) ++account->instances;
   }
   // A call: the same process, a new frame.
   Context(Context& caller, std::string r)
       : proc(caller.proc), ws(t800::Workspace::SameProcess{}, caller.ws), layout(caller.layout), files(caller.files),
-        where(caller.where), routine(std::move(r)), timer_observer(caller.timer_observer), caller_(&caller), me_(caller.me_) {
+        records(caller.records), routine(std::move(r)), timer_observer(caller.timer_observer), caller_(&caller), me_(caller.me_) {
     me_->proc = routine;
   }
   ~Context() {
-    if (caller_ != nullptr) me_->proc = caller_->routine;
-    else if (owner_) where.erase(&proc);
-    else *me_ = saved_;
+    if (caller_ != nullptr) {
+      me_->proc = caller_->routine;
+      return;
+    }
+    const std::uint64_t now = ProcessRecords::charged(proc);
+    settle(now);
+    if (owner_) {
+      records.live.erase(&proc);
+    } else {
+      *me_ = saved_;
+      me_->mark = now;
+    }
   }
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
@@ -55,6 +71,12 @@ struct Interpreter::Context {
   }
 
  private:
+  // The cycles charged since the mark go to the current account.
+  void settle(std::uint64_t now) {
+    if (me_->account != nullptr) me_->account->cycles += now - me_->mark;
+    me_->mark = now;
+  }
+
   Context* caller_ = nullptr;
   Whereabouts* me_;     // unordered_map entries stay put
   bool owner_ = false;  // made the process's entry (else saved_ is what to give back)

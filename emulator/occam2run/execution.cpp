@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
+
+#include <boost/container/small_vector.hpp>
 
 #include <fmt/format.h>
 
@@ -348,7 +351,10 @@ sim::Task case_input(Ctx& cx, Activation& a, const Process& p) {
 
 sim::Task branch(Ctx& parent, Activation& a, const Process& body, occam::Process& q, const Decl* index, std::int32_t i) {
   const Unit& u = parent.layout.of(body);
-  Ctx cx(q, parent.ws.memory(), parent.ws.options(), parent.layout, parent.files, parent.where, parent.routine);
+  ProcessTime& account = parent.records.account(body.pos, [&] {
+    return body.kind == ProcessKind::Call ? "PROC " + body.name : "PAR branch in PROC " + parent.routine;
+  });
+  Ctx cx(q, parent.ws.memory(), parent.ws.options(), parent.layout, parent.files, parent.records, parent.routine, &account);
   cx.timer_observer = parent.timer_observer;
   Activation act(u.depth, &a, u.cells, u.storage_bytes, u.frame_words, false);
   if (index != nullptr) {
@@ -393,17 +399,29 @@ sim::Task par(Ctx& cx, Activation& a, const Process& p) {
 
 // --------------------------------------------------------------------------------- ALT
 
+// A guard of the ALT, with the values of the replicators around it (a replicated ALT's, and
+// those of the replicated ALTs nested in it) to set when it is chosen.
+using AltIndices = boost::container::small_vector<std::pair<Cell*, std::int32_t>, 2>;
 struct AltOption {
   const Alternative* alt;
-  std::int32_t index;  // the replicator's value for a replicated ALT
+  AltIndices indices;
 };
 
-sim::Task alt(Ctx& cx, Activation& a, const Process& p) {
-  cx.at(p.pos);
+// The guards of an ALT, nested ALTs' among them: occ21 enables a nested ALT's guards in the
+// enclosing ALT's one sequence, so a nested ALT costs only its guards (docs/cost-model.md, "ALT").
+struct AltGuards {
+  Ctx& cx;
+  Activation& a;
   std::vector<AltOption> options;
   std::vector<occam::Alt::Guard> guards;
-  Cell* index_cell = nullptr;
-  auto add_guard = [&](const Alternative& alt, std::int32_t i) {
+  AltIndices indices;  // the replicators around the guards being added
+
+  void add(const Alternative& alt) {
+    declare_all(cx, a, alt.specs);
+    if (alt.guard_kind == GuardKind::Nested) {
+      add_all(*alt.process);
+      return;
+    }
     bool enabled = true;
     if (alt.precondition) {
       const Cond c = eval_cond(cx, a, *alt.precondition);
@@ -426,46 +444,59 @@ sim::Task alt(Ctx& cx, Activation& a, const Process& p) {
         break;
       }
       case GuardKind::Skip: guards.push_back(occam::Alt::skip(enabled)); break;
-      case GuardKind::Nested: throw t800::RunTimeError("a nested ALT is not run yet");
+      case GuardKind::Nested: break;
     }
-    options.push_back({&alt, i});
-  };
-  at_statement(cx, p.pos, [&] {
-    if (p.replicator) {
-      const Word base = eval_word(cx, a, *p.replicator->base);
-      const Word count = eval_word(cx, a, *p.replicator->count);
-      t800::detail::check(base);
-      t800::detail::check(count);
-      if (count.value() < 0) throw t800::RunTimeError("ALT FOR: negative replicator count");
-      if (count.value() > kMaxReplicas) throw t800::RunTimeError("ALT FOR: more than 65536 guards");
-      const Decl& d = *p.replicator->index;
-      index_cell = &a.cell(d.cell);
-      index_cell->data = a.storage(d.offset);
-      index_cell->reach = Reach::local;
-      index_cell->slot = cx.ws.size_words();
-      for (std::int32_t k = 0; k < count.value(); ++k) {
-        write_word(index_cell->data, Prim::Int, base.value() + k);
-        add_guard(p.alternatives[0], base.value() + k);
-      }
-    } else {
-      for (const auto& alt : p.alternatives) add_guard(alt, 0);
+    options.push_back({&alt, indices});
+  }
+
+  // An ALT's alternatives, or a replicated ALT's for each value of its index.
+  void add_all(const Process& p) {
+    if (!p.replicator) {
+      for (const auto& alt : p.alternatives) add(alt);
+      return;
     }
-  });
+    const Word base = eval_word(cx, a, *p.replicator->base);
+    const Word count = eval_word(cx, a, *p.replicator->count);
+    t800::detail::check(base);
+    t800::detail::check(count);
+    if (count.value() < 0) throw t800::RunTimeError("ALT FOR: negative replicator count");
+    if (count.value() > kMaxReplicas - static_cast<std::int64_t>(guards.size())) {
+      throw t800::RunTimeError("ALT FOR: more than 65536 guards");
+    }
+    const Decl& d = *p.replicator->index;
+    Cell& index = a.cell(d.cell);
+    index.data = a.storage(d.offset);
+    index.reach = Reach::local;
+    index.slot = cx.ws.size_words();
+    indices.emplace_back(&index, 0);
+    for (std::int32_t k = 0; k < count.value(); ++k) {
+      write_word(index.data, Prim::Int, base.value() + k);
+      indices.back().second = base.value() + k;
+      add(p.alternatives[0]);
+    }
+    indices.pop_back();
+  }
+};
+
+sim::Task alt(Ctx& cx, Activation& a, const Process& p) {
+  cx.at(p.pos);
+  const Mark m = mark(cx, a);
+  AltGuards all{cx, a, {}, {}, {}};
+  at_statement(cx, p.pos, [&] { all.add_all(p); });
   int chosen = -1;
-  occam::Alt selector(std::move(guards));
+  occam::Alt selector(std::move(all.guards));
   co_await selector.select(cx.proc, chosen);
-  const AltOption& o = options[static_cast<std::size_t>(chosen)];
-  if (index_cell != nullptr) write_word(index_cell->data, Prim::Int, o.index);
+  const AltOption& o = all.options[static_cast<std::size_t>(chosen)];
+  for (const auto& [cell, value] : o.indices) write_word(cell->data, Prim::Int, value);
   const Alternative& alt = *o.alt;
   if (alt.guard_kind == GuardKind::Input) co_await input(cx, a, *alt.guard);
   if (alt.guard_kind == GuardKind::CaseInput) {
     co_await case_input(cx, a, *alt.guard);
-    co_return;
-  }
-  if (alt.process) {
+  } else if (alt.process) {
     if (alt.process->waits) co_await execute(cx, a, *alt.process);
     else at_statement(cx, alt.process->pos, [&] { run(cx, a, *alt.process); });
   }
+  release(cx, a, m);
 }
 
 }  // namespace
@@ -635,33 +666,47 @@ const Option& choose_option(Ctx& cx, Activation& a, const Process& p) {
   return p.options[chosen < option_of.size() ? option_of[chosen] : else_index];
 }
 
-// An IF's choices in turn (a nested IF's among them): false if no condition holds.
-bool run_if(Ctx& cx, Activation& a, const Process& p) {
+// An IF's choices in turn, a nested IF's among them: the process of the first whose condition
+// holds, with its declarations and a replicated IF's index left in place for it (the caller
+// releases them after it runs); null if no condition holds, and then nothing is left.
+const Process* choose_if(Ctx& cx, Activation& a, const Process& p) {
+  const auto try_choice = [&](const Choice& ch) -> const Process* {
+    const Mark m = mark(cx, a);
+    declare_all(cx, a, ch.specs);
+    const Process* chosen = ch.condition == nullptr                        ? choose_if(cx, a, *ch.process)
+                            : t800::when(cx.ws, eval_cond(cx, a, *ch.condition)) ? ch.process.get()
+                                                                                 : nullptr;
+    if (chosen == nullptr) release(cx, a, m);
+    return chosen;
+  };
   if (p.replicator) {
     const Word base = eval_word(cx, a, *p.replicator->base);
     const Word count = eval_word(cx, a, *p.replicator->count);
     const Decl& d = *p.replicator->index;
+    const Mark m = mark(cx, a);
     t800::SeqFor loop(cx.ws, base, count);
     Cell& c = bind_index(a, d, loop.index().slot());
     for (; loop.more(); loop.next()) {
       write_word(c.data, Prim::Int, loop.index().value());
-      const Choice& ch = p.choices[0];
-      if (ch.condition == nullptr ? run_if(cx, a, *ch.process) : t800::when(cx.ws, eval_cond(cx, a, *ch.condition))) {
-        if (ch.condition != nullptr) run(cx, a, *ch.process);
-        return true;
-      }
+      // a true condition jumps out of the loop to its process
+      if (const Process* chosen = try_choice(p.choices[0])) return chosen;
     }
-    return false;
+    release(cx, a, m);
+    return nullptr;
   }
   for (const auto& ch : p.choices) {
-    const Mark m = mark(cx, a);
-    declare_all(cx, a, ch.specs);
-    const bool taken = ch.condition == nullptr ? run_if(cx, a, *ch.process) : t800::when(cx.ws, eval_cond(cx, a, *ch.condition));
-    if (taken && ch.condition != nullptr) run(cx, a, *ch.process);
-    release(cx, a, m);
-    if (taken) return true;
+    if (const Process* chosen = try_choice(ch)) return chosen;
   }
-  return false;
+  return nullptr;
+}
+
+// An IF that does not wait: false if no condition holds.
+bool run_if(Ctx& cx, Activation& a, const Process& p) {
+  const Mark m = mark(cx, a);
+  const Process* chosen = choose_if(cx, a, p);
+  if (chosen != nullptr) run(cx, a, *chosen);
+  release(cx, a, m);
+  return chosen != nullptr;
 }
 
 }  // namespace
@@ -712,14 +757,7 @@ void run_statement(Ctx& cx, Activation& a, const Process& p) {
           const Loc l = locate(cx, a, *p.targets[i]);
           const Word& w = values[i];
           if (p.targets[i]->type.prim == Prim::Byte && (w.value() < 0 || w.value() > 255)) throw t800::RunTimeError("BYTE out of range");
-          const bool byte = byte_sized(l.prim);
-          Cost store;
-          switch (l.kind) {
-            case Loc::Kind::local: store = Cost::of(Instr::stl, l.slot); break;
-            case Loc::Kind::pointer: store = Cost::of(Instr::ldl, l.slot) + (byte ? Cost::of(Instr::sb) : Cost::of(Instr::stnl, l.offset)); break;
-            default: store = l.address + (byte ? Cost::of(Instr::sb) : Cost::of(Instr::stnl, l.offset)); break;
-          }
-          cx.ws.charge(w.load() + store);
+          cx.ws.charge(w.load() + l.word_store(byte_sized(l.prim)));
           write_word(l.data, l.prim, w.value());
         }
       } else {
@@ -859,20 +897,10 @@ sim::Task execute(Ctx& cx, Activation& a, const Process& p) {
     case ProcessKind::If: {
       // the conditions do not wait: find the choice, then run it
       const Process* chosen = nullptr;
-      Mark m{};
+      const Mark m = mark(cx, a);
       at_statement(cx, p.pos, [&] {
-        for (const auto& ch : p.choices) {
-          if (ch.condition == nullptr) throw t800::RunTimeError("a nested IF around a waiting process is not run yet");
-          m = mark(cx, a);
-          declare_all(cx, a, ch.specs);
-          if (p.replicator) throw t800::RunTimeError("a replicated IF around a waiting process is not run yet");
-          if (t800::when(cx.ws, eval_cond(cx, a, *ch.condition))) {
-            chosen = ch.process.get();
-            return;
-          }
-          release(cx, a, m);
-        }
-        t800::no_condition_true();
+        chosen = choose_if(cx, a, p);
+        if (chosen == nullptr) t800::no_condition_true();
       });
       co_await execute(cx, a, *chosen);
       release(cx, a, m);

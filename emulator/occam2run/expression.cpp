@@ -570,9 +570,17 @@ t800::Operand<F> eval_real(Ctx& cx, Activation& a, const Expr& e) {
         case Op::Sub: op = t800::BinOp::sub; break;
         case Op::Mul: op = t800::BinOp::mul; break;
         case Op::Div: op = t800::BinOp::div; break;
+        case Op::Rem: op = t800::BinOp::rem; break;
         default: throw t800::RunTimeError(std::string("REAL operator ") + to_string(e.op) + " is not costed yet");
       }
-      return t800::detail::binary(cx.ws, l, r, op).operand();
+      const t800::Operand<F> out = t800::detail::binary(cx.ws, l, r, op).operand();
+      // The FPU's error flag, which the store's fpchkerr turns into the processor's (HALT mode):
+      // set here by an infinity or NaN made from finite operands.
+      if (cx.ws.error_checks() && std::isfinite(l.value) && std::isfinite(r.value) && !std::isfinite(out.value)) {
+        if (r.value == 0 && (op == t800::BinOp::div || op == t800::BinOp::rem)) fail("REAL division by zero");
+        fail(std::isnan(out.value) ? "REAL invalid operation" : "REAL arithmetic overflow");
+      }
+      return out;
     }
     case ExprKind::Conversion: {
       const Expr& x = *e.operands[0];
@@ -796,15 +804,7 @@ void assign_real(Ctx& cx, const Loc& l, const t800::Operand<F>& v) {
 void assign_word(Ctx& cx, const Loc& l, const Word& w, Prim prim) {
   t800::detail::check(w);
   if (prim == Prim::Byte && (w.value() < 0 || w.value() > 255)) throw t800::RunTimeError("BYTE out of range");
-  const bool byte = byte_sized(prim);
-  Cost store;
-  switch (l.kind) {
-    case Loc::Kind::local: store = Cost::of(Instr::stl, l.slot); break;
-    case Loc::Kind::pointer: store = Cost::of(Instr::ldl, l.slot) + (byte ? Cost::of(Instr::sb) : Cost::of(Instr::stnl, l.offset)); break;
-    case Loc::Kind::code: store = l.address + (byte ? Cost::of(Instr::sb) : Cost::of(Instr::stnl, l.offset)); break;
-    case Loc::Kind::constant: throw std::logic_error("occam2run: assignment to a constant");
-  }
-  cx.ws.charge(w.load() + store);
+  cx.ws.charge(w.load() + l.word_store(byte_sized(prim)));
   write_word(l.data, prim, w.value());
 }
 

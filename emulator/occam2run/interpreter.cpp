@@ -27,13 +27,14 @@ bool byte_channel(const Decl& d) {
 struct ContextArgs {
   const Layout* layout;
   const FileSet* files;
-  WhereaboutsTable* where;
+  ProcessRecords* records;
   std::string routine;
   const TimerObserver* observer;
+  ProcessTime* account;
 };
 
 sim::Task entry_body(occam::Process& p, t800::MemoryConfig m, t800::CompileOptions o, ContextArgs c, Activation& a, const Spec& entry) {
-  Interpreter::Context cx(p, m, o, *c.layout, *c.files, *c.where, c.routine);
+  Interpreter::Context cx(p, m, o, *c.layout, *c.files, *c.records, c.routine, c.account);
   cx.timer_observer = c.observer;
   cx.ws.op(t800::Instr::ajw, -static_cast<std::int64_t>(cx.layout.of(entry).frame_words + 1));
   co_await execute(cx, a, *entry.body);
@@ -41,7 +42,7 @@ sim::Task entry_body(occam::Process& p, t800::MemoryConfig m, t800::CompileOptio
 
 sim::Task component_body(occam::Process& p, t800::MemoryConfig m, t800::CompileOptions o, ContextArgs c, Activation& a,
                          const Process& call) {
-  Interpreter::Context cx(p, m, o, *c.layout, *c.files, *c.where, c.routine);
+  Interpreter::Context cx(p, m, o, *c.layout, *c.files, *c.records, c.routine, c.account);
   cx.timer_observer = c.observer;
   co_await call_proc(cx, a, call);
 }
@@ -98,10 +99,12 @@ void Interpreter::start(t800::Processor& cpu, occam::Priority priority, t800::Co
   occam::Process& p = cpu.create(entry_->names[0]->name, priority);
   {
     // the top level's constants are evaluated without code: a context that charges nothing
-    Context constants(p, t800::MemoryConfig::onchip(), options, layout_, compilation_.files, where_, entry_->names[0]->name);
+    Context constants(p, t800::MemoryConfig::onchip(), options, layout_, compilation_.files, records_, entry_->names[0]->name, nullptr);
     prepare(constants, channels);
   }
-  cpu.start(p, entry_body(p, cpu.memory(), options, {&layout_, &compilation_.files, &where_, entry_->names[0]->name, &timer_observer_},
+  const std::string& name = entry_->names[0]->name;
+  ProcessTime* account = &records_.account(entry_->pos, [&] { return "PROC " + name; });
+  cpu.start(p, entry_body(p, cpu.memory(), options, {&layout_, &compilation_.files, &records_, name, &timer_observer_, account},
                           *entry_activation_, *entry_));
 }
 
@@ -152,11 +155,6 @@ std::vector<Interpreter::Component> Interpreter::components() const {
   return out;
 }
 
-namespace {
-
-
-}  // namespace
-
 void Interpreter::start_placed(const std::vector<Placement>& placements, occam::Scheduler& configuration_scheduler,
                                t800::CompileOptions options, EntryChannels channels, const Join& join) {
   const Configuration conf = configuration();
@@ -164,8 +162,8 @@ void Interpreter::start_placed(const std::vector<Placement>& placements, occam::
   // The configuration's own declarations (its channels) are made by the configurer, not by
   // code on a processor: a context on the environment, which charges nothing.
   occam::Process& configurer = configuration_scheduler.create("configuration", occam::Priority::low);
-  entry_context_ = std::make_unique<Context>(configurer, t800::MemoryConfig::onchip(), options, layout_, compilation_.files, where_,
-                                             entry_->names[0]->name);
+  entry_context_ = std::make_unique<Context>(configurer, t800::MemoryConfig::onchip(), options, layout_, compilation_.files, records_,
+                                             entry_->names[0]->name, nullptr);
   Context& cfg = *entry_context_;
   prepare(cfg, channels);
   for (const auto* specs : conf.specs) declare_specs(cfg, *entry_activation_, *specs);
@@ -235,15 +233,29 @@ void Interpreter::start_placed(const std::vector<Placement>& placements, occam::
     t800::Processor& cpu = *placements[k].cpu;
     occam::Process& p = cpu.create(parts[k].name, placements[k].priority);
     cpu.start(p, component_body(p, cpu.memory(), options,
-                                {&layout_, &compilation_.files, &where_, entry_->names[0]->name, &timer_observer_},
+                                {&layout_, &compilation_.files, &records_, entry_->names[0]->name, &timer_observer_,
+                                 &records_.account(calls[k]->pos, [&] { return "PROC " + calls[k]->name; })},
                                 *component_activations_[k], *calls[k]));
   }
 }
 
 std::string Interpreter::whereabouts(const occam::Process& p) const {
-  const auto it = where_.find(&p);
-  if (it == where_.end()) return {};
+  const auto it = records_.live.find(&p);
+  if (it == records_.live.end()) return {};
   return "PROC " + it->second.proc + ", " + compilation_.files.where(it->second.at);
+}
+
+std::vector<ProcessTime> Interpreter::process_times() const {
+  std::map<const ProcessTime*, std::uint64_t> unsettled;  // the live processes' cycles since their marks
+  for (const auto& [p, w] : records_.live) {
+    if (w.account != nullptr) unsettled[w.account] += ProcessRecords::charged(*p) - w.mark;
+  }
+  std::vector<ProcessTime> out;
+  for (const auto& [key, t] : records_.times) {
+    out.push_back(t);
+    if (const auto it = unsettled.find(&t); it != unsettled.end()) out.back().cycles += it->second;
+  }
+  return out;
 }
 
 }  // namespace t800emu::occam2run

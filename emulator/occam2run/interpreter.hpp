@@ -6,9 +6,11 @@
 // the same, written either way.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -28,13 +30,42 @@ class RunError : public std::runtime_error {
   explicit RunError(const std::string& what) : std::runtime_error(what) {}
 };
 
-// Where each live emulated process is (its innermost PROC call), for deadlock reports.
+// The CPU time of the occam processes that start at one place of the source: the entry PROC,
+// a PAR branch (all the replicas of a replicated one, every time the PAR runs), a placed
+// component. A PAR's first branch runs on its parent's emulated process (occam::Par), so the
+// time is kept per branch, not per emulated process.
+struct ProcessTime {
+  std::string name;        // "PROC sink" for a branch that calls a PROC, else "PAR branch in PROC p"
+  occam2::Position at;     // where the processes start
+  std::uint64_t instances = 0;  // processes started there
+  std::uint64_t cycles = 0;     // the cycles they were charged (their code, not the PAR's endp)
+};
+
+// Where each live emulated process is (its innermost PROC call), for deadlock reports, and
+// which ProcessTime its cycles go to now.
 struct Whereabouts {
   std::string proc;     // the PROC it runs
   occam2::Position at;  // the statement it runs, or waits at
   std::uint32_t statements = 0;  // statements that may wait, since its last return to the kernel
+  ProcessTime* account = nullptr;
+  std::uint64_t mark = 0;  // the process's charged cycles when they last went to `account`
 };
-using WhereaboutsTable = std::unordered_map<const occam::Process*, Whereabouts>;
+
+// What the interpreter keeps about its processes while the program runs.
+struct ProcessRecords {
+  std::unordered_map<const occam::Process*, Whereabouts> live;
+  std::map<std::tuple<int, int, int>, ProcessTime> times;  // by position in the source
+
+  // The account of the processes starting at `at`, named by `name()` when it is new.
+  template <class Name>
+  ProcessTime& account(occam2::Position at, Name name) {
+    ProcessTime& t = times[{at.file, at.line, at.column}];
+    if (t.name.empty()) t = {name(), at, 0, 0};
+    return t;
+  }
+  // The cycles a process has been charged so far, spent or not.
+  static std::uint64_t charged(const occam::Process& p) { return p.busy_cycles + p.pending(); }
+};
 
 // Told the exact emulated instant of every timer read (`tim ? t`) and its statement: what a
 // test compares level times with, finer than the timer's ticks.
@@ -99,11 +130,15 @@ class Interpreter {
   // For deadlock reports: the PROC and statement of every live process of the program.
   std::string whereabouts(const occam::Process& p) const;
 
+  // The CPU time of the program's processes so far, by where they start in the source (in
+  // source order): the summary's per-process time.
+  std::vector<ProcessTime> process_times() const;
+
  private:
   occam2::Compilation& compilation_;
   Layout layout_;
   const occam2::Spec* entry_ = nullptr;
-  WhereaboutsTable where_;  // before the contexts, which leave it as they go
+  ProcessRecords records_;  // before the contexts, which leave it as they go
   TimerObserver timer_observer_;
   std::unique_ptr<Activation> top_;
   std::unique_ptr<Activation> entry_activation_;

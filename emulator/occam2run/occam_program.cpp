@@ -83,6 +83,8 @@ std::unique_ptr<session::ProgramInstance> build(const session::ProgramContext& c
   } catch (const PlacementError& e) {
     throw net::TopologyError(place_of[e.component()]->where, e.what());
   }
+  // the instance outlives the network (session.cpp, State)
+  ctx.network.describe_source_places_with([&program](const occam::Process& p) { return program.whereabouts(p); });
   return instance;
 }
 

@@ -33,6 +33,8 @@ enum class Instr : std::uint8_t {
   move_base,
   // square root, selector ops (§4): REAL32 first, 2 steps, last; REAL64 first, 5 steps, last
   fpusqrtfirst, fpusqrtstep, fpusqrtlast,
+  // remainder (§4a): fpremfirst, then fpremstep while the quotient has bits left
+  fpremfirst, fpremstep,
   count
 };
 
@@ -172,6 +174,8 @@ inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> k
     {"fpusqrtfirst", 27, 0, 0, "T4NB §4 (selector op); the step count a square root takes is a recollection (t800-timing.md §4, L)", 'M'},
     {"fpusqrtstep", 42, 0, 0, "T4NB §4 (selector op)", 'M'},
     {"fpusqrtlast", 8, 0, 0, "T4NB §4 (selector op)", 'M'},
+    {"fpremfirst", 37, 2, 0, "T4NB §4 36 (typ) + pfix (opr #8F, not a selector op)", 'M'},
+    {"fpremstep", 33, 2, 0, "T4NB §4 32 (typ) + pfix (opr #90)", 'M'},
 }};
 
 constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std::size_t>(i)]; }
@@ -180,7 +184,8 @@ constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std:
 static_assert(info(Instr::testerr).name == "testerr" && info(Instr::outword_link).name == "outword (link channel)" && info(Instr::bsub).name == "bsub" &&
               info(Instr::lend_exit).name == "lend (exits)" && info(Instr::fpldnlsn).name == "fpldnlsn" &&
               info(Instr::fpudivby2).name == "fpudivby2" && info(Instr::move_base).name == "move (w = 0)" &&
-              info(Instr::fpusqrtlast).name == "fpusqrtlast" && info(Instr::norm_zero).name == "norm (A = B = 0)");
+              info(Instr::fpusqrtlast).name == "fpusqrtlast" && info(Instr::norm_zero).name == "norm (A = B = 0)" &&
+              info(Instr::fpremstep).name == "fpremstep");
 
 // The operand-dependent part of the double-length shifts and of norm (t800-timing.md §2b,
 // [T4NB]), added to their rows' base (n = 0) with Workspace::op_plus. lshl/lshr take n+3 cycles
@@ -246,9 +251,13 @@ inline constexpr int max_wait_states = 15;  // §3: MemWait 0..15 extra cycles [
 // the integer unit spends one cycle issuing an FPU op (its opr; a pfix before it is the
 // integer unit's too), and the FPU the rest of the op's listed time.
 inline constexpr std::int64_t fpu_issue_cycles = 1;
+// §4a [MB-fprem]: fpremfirst performs at most 32 iterations (quotient bits) and each fpremstep
+// continues, up to 8 steps for REAL32 and 65 for REAL64: read as 32 quotient bits each, which
+// gives those maxima for the largest exponent differences, 276 and 2097 (L, derived).
+inline constexpr std::int64_t fprem_quotient_bits = 32;
 }  // namespace facts
 
-inline constexpr std::array<Fact, 19> kFacts = {{
+inline constexpr std::array<Fact, 20> kFacts = {{
     {"ClockIn", facts::clock_in_khz, "kHz", "§0 [T805DS-feat]", 'H'},
     {"timer 0 tick (high priority)", facts::timer0_tick_ns, "ns", "§5 [T4NB], [ED-pc]", 'H'},
     {"timer 1 tick (low priority)", facts::timer1_tick_ns, "ns", "§5 [T4NB], [NC-tem]", 'H'},
@@ -268,6 +277,7 @@ inline constexpr std::array<Fact, 19> kFacts = {{
     {"speed grades", 0, "MHz", "§0 [T400DS-p8]: 17.5 20 22.5 25 30 35", 'H'},
     {"link speeds", 0, "Mbit/s", "§6 [DZ-links]: 5 10 20", 'H'},
     {"FPU op issue (overlap model only)", facts::fpu_issue_cycles, "cycles", "§4b modelling suggestion; [T4xxDS-p63] states the concurrency only", 'L'},
+    {"REM quotient bits per fpremfirst / fpremstep", facts::fprem_quotient_bits, "bits", "§4a [MB-fprem]: at most 32 iterations; 8 / 65 steps at most (derived)", 'L'},
 }};
 
 // FPU/CPU overlap (§4b, L; docs/cost-model.md): the cycles an FPU arithmetic op keeps the FPU

@@ -46,7 +46,30 @@ struct FpTraits<double> {
 // offset needs one pfix (docs/cost-model.md, "constants").
 inline constexpr std::int64_t kConstantTableOffset = 0x40;
 
-enum class BinOp { add, sub, mul, div };
+enum class BinOp { add, sub, mul, div, rem };
+
+// The fpremstep instructions x REM y takes after fpremfirst: each of them finds 32 more bits of
+// the quotient (cost_table.hpp, facts::fprem_quotient_bits; t800-timing.md §4a, L).
+template <class F>
+int remainder_steps(F x, F y) {
+  if (!std::isfinite(x) || !std::isfinite(y) || x == 0 || y == 0) return 0;
+  const int d = std::ilogb(x) - std::ilogb(y);
+  return d > 0 ? d / static_cast<int>(facts::fprem_quotient_bits) : 0;
+}
+
+// x REM y after its operands, as occ21 emits it (be/gen12.c; checked with occ21-asm):
+//   fpremfirst; eqc 0; fpchkerr; cj done; loop: fpremstep; cj loop; done:
+// (fpremfirst and each fpremstep leave A nonzero when the remainder is complete).
+template <class F>
+Cost remainder_cost(const Workspace& ws, F x, F y) {
+  const int steps = remainder_steps(x, y);
+  Cost c = Cost::of(Instr::fpremfirst) + Cost::of(Instr::eqc, 0);
+  if (ws.error_checks()) c += Cost::of(Instr::fpchkerr);
+  if (steps == 0) return c + Cost::of(Instr::cj_taken);
+  c += Cost::of(Instr::cj_not_taken);
+  for (int i = 0; i < steps; ++i) c += Cost::of(Instr::fpremstep) + Cost::of(i + 1 < steps ? Instr::cj_taken : Instr::cj_not_taken);
+  return c;
+}
 
 // Where an operand is before the operator uses it, and what the two ways of using it cost
 // (computed once, when the operand is made: a Real's slot never changes).
@@ -222,6 +245,7 @@ template <class F>
     case BinOp::sub: return a - b;
     case BinOp::mul: return a * b;
     case BinOp::div: return a / b;
+    case BinOp::rem: return std::remainder(a, b);  // IEEE 754's remainder, what fpremfirst/fpremstep compute
   }
   return F{};
 }
@@ -312,6 +336,10 @@ template <class F>
     case BinOp::sub: arith = Instr::fpsub; break;
     case BinOp::mul: arith = FpTraits<F>::mul; break;
     case BinOp::div: arith = FpTraits<F>::div; break;
+    case BinOp::rem:
+      // its integer instructions wait for the FPU's answer in A: nothing overlaps
+      charge_pushes(ws, a, b, cost + remainder_cost(ws, a.value, b.value));
+      return Fp<F>(ws, value, static_cast<std::uint8_t>(depth));
   }
   charge_pushes(ws, a, b, cost + Cost::of(arith));
   ws.fpu_started(arith);

@@ -90,6 +90,11 @@ add_test(NAME occam2.run.commstime_as_cpp
 add_test(NAME occam2.run.deadlock
          COMMAND ${EXPECT_EXIT} 1 -e "^  deadlock\\.par@5.1. \\(PROC deadlock, .*deadlock\\.occ:10:7\\): input from channel b$"
                  -- ${T800EMU_BIN} run ${RUN_DIR}/deadlock.occ)
+# the summary's per-process time: the sieve's 10 filters started at one place
+add_test(NAME occam2.run.process_times
+         COMMAND ${EXPECT_EXIT} 0 -e "^t800emu: CPU time of each process, by where it starts \\(% of the emulated time\\):$"
+                 -e "^t800emu:   .*sieve\\.occ:94:7 +PROC filter +10 processes +[0-9]+\\.[0-9]{3} us +[0-9]+\\.[0-9]%$"
+                 -- ${T800EMU_BIN} run ${SHIPPED_DIR}/sieve.occ)
 add_test(NAME occam2.run.subscript
          COMMAND ${EXPECT_EXIT} 1 -e "^t800emu: .*subscript\\.occ:7:5: run-time error: subscript out of range$"
                  -- ${T800EMU_BIN} run ${RUN_DIR}/subscript.occ)
@@ -134,7 +139,7 @@ add_test(NAME occam2.config.compile_error
          COMMAND ${EXPECT_EXIT} 2 -e "bad_occam\\.top:3:14: error: .*bad\\.occ:4:8: error: the value assigned is REAL32, expected INT"
                  -- ${T800EMU_BIN} run ${CONFIG_DIR}/bad_occam.top)
 add_test(NAME occam2.config.deadlock_across_a_link
-         COMMAND ${EXPECT_EXIT} 1 -e "^  left on cpu.0. \\(low priority\\): waiting for input from channel a over link"
+         COMMAND ${EXPECT_EXIT} 1 -e "^  left on cpu.0. \\(low priority\\), PROC left, .*deadlock\\.occ:5:5: waiting for input from channel a over link"
                  -- ${T800EMU_BIN} run ${CONFIG_DIR}/deadlock.top)
 # Bad input never hangs: a loop with no way out meets the time bound, one inside a FUNCTION
 # its cycle budget; data no T800 could hold is refused before the run.

@@ -185,3 +185,44 @@ TEST_CASE("Timer delay tim ? AFTER t PLUS 100 is the time's code and tin, which 
   // the time is t0 PLUS 100: `ldc 100; ldl t0; bsub` (S8: the constant first), then tin
   check_cycles(kDelay, cyc(Instr::ldc, 100) + cyc(Instr::ldl, 0) + cyc(Instr::bsub) + cyc(Instr::tin_wait));
 }
+
+TEST_CASE("A nested ALT's guards are enabled in the enclosing ALT's one sequence") {
+  // the SKIP-guard ALT above, its two guards inside a nested ALT: the same code (occ21 flattens
+  // a nested ALT), the same choice
+  const std::string decls = "CHAN OF INT c:\nINT x:\n";
+  const std::string body = "ALT\n  ALT\n    c ? x\n      x := 1\n    SKIP\n      x := 5\n";
+  const std::int64_t alt = cyc(Instr::alt) + enbc_not_ready + enbs + cyc(Instr::altwt_ready) + disc + diss + cyc(Instr::altend);
+  check({"", decls, "", body, print("x")}, "5 ", alt + cyc(Instr::ldc, 5) + cyc(Instr::stl, 1));
+}
+
+TEST_CASE("A replicated ALT nested in an ALT chooses the ready channel and sets its index") {
+  // c[1] is output first (the parent's branch blocks); the ALT then finds c[1] ready: y := i = 1
+  const std::string decls = "[2]CHAN OF INT c:\nCHAN OF INT d:\nINT a, x, y:\nBOOL never:\n";
+  const std::string body = "PAR\n  c[1] ! a\n  ALT\n    never & d ? x\n      y := 99\n    ALT i = 0 FOR 2\n      c[i] ? x\n        y := i\n";
+  check_value({"", decls, "a, never := 42, FALSE\n", body, print("x") + print("y")}, "42 1 ");
+}
+
+TEST_CASE("An IF whose chosen process waits tests its conditions, then runs the process") {
+  // the parent's branch outputs and blocks; the started branch's IF tests a = 1 (ldl a; eqc 1;
+  // cj not taken), inputs, and ends its choice with the j (control_tests.cpp, F1)
+  const std::string decls = "CHAN OF INT c:\nINT a, x:\n";
+  const std::string body = "PAR\n  c ! a\n  IF\n    a = 1\n      c ? x\n    TRUE\n      SKIP\n";
+  const std::int64_t test = cyc(Instr::ldl) + cyc(Instr::eqc, 1) + cyc(Instr::cj_not_taken) + cyc(Instr::j);
+  check({"", decls, "a := 1\n", body, print("x")}, "1 ", par_overhead(2) + outword + test + in(4));
+}
+
+TEST_CASE("A nested IF whose chosen process waits: the outer choice fails, the nested one holds") {
+  // a > 5 fails (ldl a; ldc 5; gt; cj taken); the nested IF's a = 1 holds
+  const std::string decls = "CHAN OF INT c:\nINT a, x:\n";
+  const std::string body = "PAR\n  c ! a\n  IF\n    a > 5\n      SKIP\n    IF\n      a = 1\n        c ? x\n";
+  const std::int64_t first = cyc(Instr::ldl) + cyc(Instr::ldc, 5) + cyc(Instr::gt) + cyc(Instr::cj_taken);
+  const std::int64_t nested = cyc(Instr::ldl) + cyc(Instr::eqc, 1) + cyc(Instr::cj_not_taken) + cyc(Instr::j);
+  check({"", decls, "a := 1\n", body, print("x")}, "1 ", par_overhead(2) + outword + first + nested + in(4));
+}
+
+TEST_CASE("A replicated IF whose chosen process waits runs it with the index of the first true condition") {
+  // i = 0 fails, i = 1 holds (v[1] = 7): the input runs with i = 1, stored in y after it
+  const std::string decls = "CHAN OF INT c:\n[3]INT v:\nINT a, x, y:\n";
+  const std::string body = "PAR\n  c ! a\n  IF i = 0 FOR 3\n    v[i] = 7\n      SEQ\n        c ? x\n        y := i\n";
+  check_value({"", decls, "a, v := 42, [3, 7, 7]\n", body, print("x") + print("y")}, "42 1 ");
+}

@@ -107,6 +107,7 @@ Run run_source(const std::string& source, Priority priority, const std::string& 
   r.busy_cycles = cpu.clock().cycles_in(cpu.busy());
   r.end = kernel.now();
   r.end_cycles = cpu.clock().cycles_in(kernel.now() - sim::Time::zero());
+  r.processes = interpreter->process_times();
   kernel.destroy_unfinished();
   interpreter.reset();
   return r;

@@ -6,8 +6,10 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "emulator/occam/process.hpp"
+#include "emulator/occam2run/interpreter.hpp"
 #include "emulator/sim/time.hpp"
 #include "emulator/t800/workspace.hpp"
 
@@ -26,6 +28,7 @@ struct Run {
   std::uint64_t busy_cycles = 0;  // the processor's busy time, in 20 MHz cycles
   std::uint64_t end_cycles = 0;   // the emulated time when the run stopped, in cycles
   t800emu::sim::Time end;
+  std::vector<t800emu::occam2run::ProcessTime> processes;  // the interpreter's per-process time
 };
 
 // Compiles `source` as the file "t.occ" (occam2::compile_text) and runs its last PROC on one

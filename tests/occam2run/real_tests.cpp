@@ -141,3 +141,31 @@ TEST_CASE("SQRT and DSQRT are the FPU's square-root sequence, 2 steps for REAL32
   check({"", "REAL64 x, y, z:\n", "x := 2.25(REAL64)\n", "z := DSQRT (x)\n", print("INT ROUND (z * 1000.0(REAL64))")}, "1500 ",
         cyc(Instr::ldlp, 0) + cyc(Instr::fpldnldb) + steps64 + cyc(Instr::ldlp, 4) + cyc(Instr::fpstnldb) + cyc(Instr::fpchkerr));
 }
+
+TEST_CASE("REAL REM is fpremfirst, and an fpremstep for each 32 more bits of the quotient") {
+  // IEEE 754's remainder: x - n*y with n = x/y to the nearest integer (occ21-asm: fpremfirst;
+  // eqc 0; fpchkerr; cj done; loop: fpremstep; cj loop)
+  const std::string decls = "REAL32 x, y, z:\n";
+  const std::string shown = print("INT ROUND (z * 1000.0(REAL32))");
+  const std::int64_t lx = cyc(Instr::ldlp, 0) + cyc(Instr::fpldnlsn), ly = cyc(Instr::ldlp, 1) + cyc(Instr::fpldnlsn);
+  const std::int64_t store = cyc(Instr::ldlp, 2) + cyc(Instr::fpstnlsn) + cyc(Instr::fpchkerr);
+  const std::int64_t first = cyc(Instr::fpremfirst) + cyc(Instr::eqc, 0) + cyc(Instr::fpchkerr);
+  // 5.5 / 2.0 = 2.75, n = 3: -0.5. Exponents 2 and 1: fpremfirst alone
+  check({"", decls, "x, y := 5.5(REAL32), 2.0(REAL32)\n", "z := x \\ y\n", shown}, "-500 ",
+        lx + ly + first + cyc(Instr::cj_taken) + store);
+  // 1.0E30 REM 7.0: the REAL32 nearest 1.0E30 is 1000000015047466219876688855040, which is 1
+  // more than a multiple of 7 (long division); exponents 99 and 2, a difference of 97: 3 steps
+  const std::int64_t steps = 3 * cyc(Instr::fpremstep) + 2 * cyc(Instr::cj_taken) + cyc(Instr::cj_not_taken);
+  check({"", decls, "x, y := 1.0E30(REAL32), 7.0(REAL32)\n", "z := x \\ y\n", shown}, "1000 ",
+        lx + ly + first + cyc(Instr::cj_not_taken) + steps + store);
+  CHECK(cyc(Instr::fpremfirst) == 37);  // t800-timing.md §4: 36 typ + pfix
+}
+
+TEST_CASE("REAL64 REM rounds the quotient half to even") {
+  // 7.0 / 2.0 = 3.5, n = 4 (even): 7 - 8 = -1
+  const std::string decls = "REAL64 x, y, z:\n";  // slots 0-1, 2-3, 4-5
+  const std::int64_t lx = cyc(Instr::ldlp, 0) + cyc(Instr::fpldnldb), ly = cyc(Instr::ldlp, 2) + cyc(Instr::fpldnldb);
+  const std::int64_t store = cyc(Instr::ldlp, 4) + cyc(Instr::fpstnldb) + cyc(Instr::fpchkerr);
+  check({"", decls, "x, y := 7.0(REAL64), 2.0(REAL64)\n", "z := x \\ y\n", print("INT ROUND z")}, "-1 ",
+        lx + ly + cyc(Instr::fpremfirst) + cyc(Instr::eqc, 0) + cyc(Instr::fpchkerr) + cyc(Instr::cj_taken) + store);
+}

@@ -127,3 +127,28 @@ TEST_CASE("Run-time error: in a called PROC and in a PAR branch, at the statemen
                 "      y := y - 1\n",    // 7
                 "t.occ:7:7: run-time error: INT arithmetic overflow");
 }
+
+TEST_CASE("Run-time error: REAL division by zero, overflow and an invalid operation, at the statement") {
+  // the FPU's error flag, set by an infinity or NaN made from finite operands; the store's
+  // fpchkerr stops the processor
+  check_failure("  REAL32 x, y:\n"  // 2
+                "  SEQ\n"           // 3
+                "    x, y := 1.0(REAL32), 0.0(REAL32)\n"
+                "    x := x / y\n",  // 5
+                "t.occ:5:5: run-time error: REAL division by zero");
+  check_failure("  REAL32 x, y:\n"
+                "  SEQ\n"
+                "    x, y := 1.0(REAL32), 0.0(REAL32)\n"
+                "    x := x \\ y\n",
+                "t.occ:5:5: run-time error: REAL division by zero");
+  check_failure("  REAL32 x:\n"
+                "  SEQ\n"
+                "    x := 3.0E38(REAL32)\n"
+                "    x := x * x\n",
+                "t.occ:5:5: run-time error: REAL arithmetic overflow");
+  check_failure("  REAL64 x, y:\n"
+                "  SEQ\n"
+                "    x, y := 0.0(REAL64), 0.0(REAL64)\n"
+                "    x := (x - y) / y\n",
+                "t.occ:5:5: run-time error: REAL division by zero");
+}

@@ -1,5 +1,7 @@
 #include "tools/app/occam_run_command.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <iterator>
@@ -15,6 +17,7 @@
 #include "emulator/occam2/front_end.hpp"
 #include "emulator/occam2run/console_run.hpp"
 #include "tools/app/atomic_file.hpp"
+#include "tools/app/number_text.hpp"
 
 namespace t800emu::app {
 
@@ -59,23 +62,17 @@ Options parse(int argc, char** argv) {
       else usage(fmt::format("--memory '{}': expected onchip or external", v));
     } else if (a == "--wait") {
       const std::string v = value(i, a);
-      std::size_t used = 0;
-      int n = -1;
-      try {
-        n = std::stoi(v, &used);
-      } catch (const std::exception&) {
+      double n = -1;
+      if (parse_real(v, n) != NumberText::ok || n != std::floor(n) || n < 0 || n > t800::facts::max_wait_states) {
+        usage(fmt::format("--wait '{}': expected wait states 0 to {}", v, t800::facts::max_wait_states));
       }
-      if (used != v.size() || n < 0 || n > 15) usage(fmt::format("--wait '{}': expected wait states 0 to 15", v));
-      o.wait = n;
+      o.wait = static_cast<int>(n);
     } else if (a == "--max-time") {
       const std::string v = value(i, a);
-      std::size_t used = 0;
       double s = -1;
-      try {
-        s = std::stod(v, &used);
-      } catch (const std::exception&) {
+      if (parse_real(v, s) != NumberText::ok || !(s > 0) || s > 1e6) {
+        usage(fmt::format("--max-time '{}': expected seconds of emulated time, > 0", v));
       }
-      if (used != v.size() || !(s > 0) || s > 1e6) usage(fmt::format("--max-time '{}': expected seconds of emulated time, > 0", v));
       o.max_time_s = s;
     } else if (a == "--report") {
       o.report = value(i, a);
@@ -90,6 +87,35 @@ Options parse(int argc, char** argv) {
   if (o.file.empty()) usage("run needs an occam file");
   if (o.wait > 0 && !o.external) usage("--wait needs --memory external (on-chip memory has no wait states)");
   return o;
+}
+
+// The summary's per-process time: one line for each place processes start, in source order,
+// then what the processor did outside their code (each started PAR branch's endp).
+template <class Share>
+void print_process_times(const occam2::FileSet& files, const std::vector<occam2run::ProcessTime>& times, const t800::Clock& clock,
+                         Share share, sim::Duration busy) {
+  std::size_t where_width = 0, name_width = 0;
+  std::vector<std::string> wheres;
+  std::uint64_t sum = 0;
+  for (const occam2run::ProcessTime& p : times) {
+    wheres.push_back(files.where(p.at));
+    where_width = std::max(where_width, wheres.back().size());
+    name_width = std::max(name_width, p.name.size());
+    sum += p.cycles;
+  }
+  fmt::print(stderr, "t800emu: CPU time of each process, by where it starts (% of the emulated time):\n");
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const occam2run::ProcessTime& p = times[i];
+    const double us = clock.cycles(p.cycles).as_us();
+    fmt::print(stderr, "t800emu:   {:<{}}  {:<{}}  {:>7} {:<9}  {:>14.3f} us  {:5.1f}%\n", wheres[i], where_width, p.name, name_width,
+               p.instances, p.instances == 1 ? "process" : "processes", us, 100.0 * share(us));
+  }
+  const sim::Duration own = clock.cycles(sum);
+  if (busy > own) {
+    const double us = (busy - own).as_us();
+    fmt::print(stderr, "t800emu:   {:<{}}  {:>14.3f} us  {:5.1f}%\n", "the started PAR branches' endp (no process's code)",
+               where_width + name_width + 21, us, 100.0 * share(us));
+  }
 }
 
 }  // namespace
@@ -139,6 +165,9 @@ int occam_run_command(int argc, char** argv) {
              occam::to_string(o.priority));
   fmt::print(stderr, "t800emu: emulated time {:.3f} us ({} cycles), processor busy {:.3f} us ({:.1f}%)\n", t_us, r.cycles, busy_us,
              t_us > 0 ? 100.0 * busy_us / t_us : 0.0);
+  const t800::Clock clock = *t800::Clock::from_speed_grade(r.speed);
+  const auto share = [&](double us) { return t_us > 0 ? us / t_us : 0.0; };
+  print_process_times(compilation->files, r.processes, clock, share, r.busy);
   if (!r.failure.empty()) fmt::print(stderr, "t800emu: {}\n", r.failure);
   if (!o.report.empty()) {
     nlohmann::ordered_json j;
@@ -153,6 +182,17 @@ int occam_run_command(int argc, char** argv) {
     j["cycles"] = r.cycles;
     j["busy_us"] = busy_us;
     j["utilisation"] = t_us > 0 ? busy_us / t_us : 0.0;
+    nlohmann::ordered_json processes = nlohmann::ordered_json::array();
+    for (const occam2run::ProcessTime& p : r.processes) {
+      const double us = clock.cycles(p.cycles).as_us();
+      processes.push_back({{"process", p.name},
+                           {"at", compilation->files.where(p.at)},
+                           {"instances", p.instances},
+                           {"cycles", p.cycles},
+                           {"cpu_us", us},
+                           {"share", share(us)}});
+    }
+    j["processes"] = std::move(processes);
     report.write(j.dump(2) + "\n");
     std::string why;
     if (!report.commit(why)) {

@@ -3,6 +3,9 @@
 
     python3 tools/make-controller-samples.py > occam_kernels/occam/controller_2dof.samples
     python3 tools/make-controller-samples.py 10000   (more periods, for tools/bench-occam.sh)
+    python3 tools/make-controller-samples.py --occam > occam_kernels/occam/controller_2dof_samples.inc
+        (the same ten periods as an occam table, for controller_2dof_pipeline.occ: a program
+        placed on a network has no keyboard input, docs/topology-format.md "occam programs")
 
 Ten periods, one line each: the 8 sample values q1 q2 q1d q2d dq1d dq2d ddq1d ddq2d as
 REAL32 bit patterns, '#' and 8 upper-case hex digits, space-separated (what in.hex in
@@ -49,7 +52,20 @@ def sample(k):
     return q + qd + dqd + ddqd  # q1 q2 q1d q2d dq1d dq2d ddq1d ddq2d
 
 
+def occam_table():
+    rows = [", ".join(f"#{real32_bits(v):08X}" for v in sample(k)) for k in range(PERIODS)]
+    sys.stdout.write("-- Written by tools/make-controller-samples.py --occam: controller_2dof.samples as an occam\n"
+                     "-- table, each row one period's 8 REAL32 bit patterns q1 q2 q1d q2d dq1d dq2d ddq1d ddq2d.\n")
+    sys.stdout.write(f"VAL INT periods IS {PERIODS}:\n")
+    sys.stdout.write("VAL [periods][8]INT samples IS\n")
+    for k, row in enumerate(rows):
+        sys.stdout.write(("  [[" if k == 0 else "   [") + row + ("]]:\n" if k + 1 == len(rows) else "],\n"))
+
+
 def main():
+    if sys.argv[1:] == ["--occam"]:
+        occam_table()
+        return
     # an optional count of periods (the benchmark, tools/bench-occam.sh, asks for more)
     periods = int(sys.argv[1]) if len(sys.argv) > 1 else PERIODS
     for k in range(periods):

@@ -9,6 +9,11 @@ add_executable(occam2_controller_tests controller_tests.cpp)
 target_link_libraries(occam2_controller_tests PRIVATE t800emu_occam2run catch_main)
 target_compile_definitions(occam2_controller_tests PRIVATE OCCAM2_SHIPPED_DIR="${PROJECT_SOURCE_DIR}/occam_kernels/occam")
 catch_discover_tests(occam2_controller_tests TEST_PREFIX "occam2.")
+# Its pipeline and farm placed on their networks, against the single version.
+add_executable(occam2_network_controller_tests network_controller_tests.cpp)
+target_link_libraries(occam2_network_controller_tests PRIVATE t800emu_occam2run catch_main)
+target_compile_definitions(occam2_network_controller_tests PRIVATE OCCAM2_SHIPPED_DIR="${PROJECT_SOURCE_DIR}/occam_kernels/occam")
+catch_discover_tests(occam2_network_controller_tests TEST_PREFIX "occam2.")
 
 set(EXPECT_CHECK sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.sh)
 set(T800EMU_BIN $<TARGET_FILE:t800emu>)
@@ -42,7 +47,7 @@ endforeach()
 # the C++ transliteration (constants, declaration order, expressions: the script's docstring),
 # and its sample file is what its generator writes. What they print is tests/occam2/run/.
 set(SHIPPED_DIR ${PROJECT_SOURCE_DIR}/occam_kernels/occam)
-foreach(program commstime sieve sort_pump ring controller_2dof)
+foreach(program commstime sieve sort_pump ring controller_2dof controller_2dof_pipeline controller_2dof_farm)
   add_test(NAME occam2.shipped.${program}
            COMMAND ${EXPECT_CHECK} 0 "" ${T800EMU_BIN} check ${SHIPPED_DIR}/${program}.occ)
 endforeach()
@@ -50,6 +55,9 @@ add_test(NAME occam2.shipped.controller_is_the_cpp COMMAND python3 ${PROJECT_SOU
 add_test(NAME occam2.shipped.controller_samples
          COMMAND sh -c "python3 \"$1\" | cmp - \"$2\"" sh ${PROJECT_SOURCE_DIR}/tools/make-controller-samples.py
                  ${SHIPPED_DIR}/controller_2dof.samples)
+add_test(NAME occam2.shipped.controller_samples_table
+         COMMAND sh -c "python3 \"$1\" --occam | cmp - \"$2\"" sh ${PROJECT_SOURCE_DIR}/tools/make-controller-samples.py
+                 ${SHIPPED_DIR}/controller_2dof_samples.inc)
 
 # The command line: a missing file, a folder, no file, two files.
 add_test(NAME occam2.cli.missing_file

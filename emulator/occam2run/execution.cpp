@@ -25,7 +25,7 @@ using types::Prim;
 
 namespace {
 
-void run_statement(Ctx& cx, Activation& a, const Process& p);
+void run_statement(Ctx& cx, Activation& a, const Process& p, t800::CodeOnce& code);
 
 // A FUNCTION runs without giving the processor up (its code does not wait): one whose loops
 // would run past 2^28 cycles (13 s at 20 MHz) is stopped as a run-time error, not left to run
@@ -712,8 +712,10 @@ bool run_if(Ctx& cx, Activation& a, const Process& p) {
 }  // namespace
 
 void run(Ctx& cx, Activation& a, const Process& p) {
+  // the statement's own code counts on the memory map the first time it runs on the processor
+  t800::CodeOnce code(cx.ws, &p);
   try {
-    run_statement(cx, a, p);
+    run_statement(cx, a, p, code);
   } catch (const t800::RunTimeError& e) {
     rethrow_at(cx, p.pos, e);
   }
@@ -721,7 +723,7 @@ void run(Ctx& cx, Activation& a, const Process& p) {
 
 namespace {
 
-void run_statement(Ctx& cx, Activation& a, const Process& p) {
+void run_statement(Ctx& cx, Activation& a, const Process& p, t800::CodeOnce& code) {
   switch (p.kind) {
     case ProcessKind::Skip: return;
     case ProcessKind::Assign:
@@ -784,7 +786,7 @@ void run_statement(Ctx& cx, Activation& a, const Process& p) {
         const Decl& d = *p.replicator->index;
         t800::SeqFor loop(cx.ws, base, count);
         Cell& c = bind_index(a, d, loop.index().slot());
-        for (; loop.more(); loop.next()) {
+        for (; loop.more(); loop.next(), code.repeat()) {
           write_word(c.data, Prim::Int, loop.index().value());
           run(cx, a, *p.body[0]);
           check_budget(cx);
@@ -802,6 +804,7 @@ void run_statement(Ctx& cx, Activation& a, const Process& p) {
       while (loop.test(eval_cond(cx, a, *p.values[0]))) {
         run(cx, a, *p.body[0]);
         check_budget(cx);
+        code.repeat();
       }
       return;
     }
@@ -837,6 +840,7 @@ sim::Task execute(Ctx& cx, Activation& a, const Process& p) {
     co_await cx.proc.spend();
     co_await Unwind{cx.proc.where().kernel()};
   }
+  t800::CodeOnce code(cx.ws, &p);  // as run()'s
   switch (p.kind) {
     case ProcessKind::Stop:
       cx.at(p.pos);
@@ -880,7 +884,7 @@ sim::Task execute(Ctx& cx, Activation& a, const Process& p) {
         std::unique_ptr<t800::SeqFor> loop;
         at_statement(cx, p.pos, [&] { loop = std::make_unique<t800::SeqFor>(cx.ws, base, count); });
         Cell& c = bind_index(a, d, loop->index().slot());
-        for (; loop->more(); loop->next()) {
+        for (; loop->more(); loop->next(), code.repeat()) {
           write_word(c.data, Prim::Int, loop->index().value());
           const Process& body = *p.body[0];
           if (body.waits) co_await execute(cx, a, body);
@@ -916,6 +920,7 @@ sim::Task execute(Ctx& cx, Activation& a, const Process& p) {
         const Process& body = *p.body[0];
         if (body.waits) co_await execute(cx, a, body);
         else at_statement(cx, body.pos, [&] { run(cx, a, body); });
+        code.repeat();
         if (cx.proc.pending() >= kSpendEvery) co_await cx.proc.spend();
       }
       co_return;

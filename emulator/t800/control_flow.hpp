@@ -212,16 +212,24 @@ struct Selection {
   std::size_t branch;
 };
 
-// occ21's sequential tests for a few selection values (gen9.c tjumptable: at most 3).
+// How occ21 selects a CASE's branch (be/gen9.c tjumptable; checked with occ21-asm): at most
+// DELTA = 3 values get sequential tests; from MIN_JTAB_SIZE = 13 values, the largest run of
+// values with at most DENSITY = 3 table entries a value becomes a jump table, the values below
+// and above it selected the same way; otherwise a binary chop, whose halves get no tables.
 inline constexpr std::size_t kCaseSequentialValues = 3;
-// From 13 values occ21 may build a jump table, which the SDK does not model.
 inline constexpr std::size_t kCaseJumpTableValues = 13;
+inline constexpr std::uint32_t kCaseDensity = 3;
+// A table entry is `j branch`, padded to case.scale bytes: the branches lie beyond the table,
+// so each j takes a pfix (chosen: 2 bytes, a table and branches under 256 bytes).
+inline constexpr std::int32_t kCaseTableEntryBytes = 2;
+inline constexpr std::int64_t kCaseTableJumpOffset = 0x10;  // an offset that takes that one pfix
 
-// Charges the tests for s among sel[low..high] (sorted) and returns the branch, or `none`.
-inline std::size_t case_tests(Cost& cost, const Word& s, const std::vector<Selection>& sel, std::size_t low,
-                              std::size_t high, std::size_t none) {
+// Charges the selection of s among sel[low..high] (sorted) and returns the branch, or `none`.
+inline std::size_t case_select(Cost& cost, const Word& s, const std::vector<Selection>& sel, std::size_t low,
+                               std::size_t high, std::size_t none, bool no_tables) {
   const auto cj = [](bool taken) { return Cost::of(taken ? Instr::cj_taken : Instr::cj_not_taken); };
-  if (high - low + 1 <= kCaseSequentialValues) {
+  const std::size_t n = high - low + 1;
+  if (n <= kCaseSequentialValues) {
     for (std::size_t i = low; i <= high; ++i) {
       const std::int32_t v = sel[i].value;
       const bool match = s.value() == v;
@@ -239,11 +247,53 @@ inline std::size_t case_tests(Cost& cost, const Word& s, const std::vector<Selec
     cost += Cost::of(Instr::j);  // to the ELSE
     return none;
   }
-  // binary chop: `s; ldc mid; gt; cj lower` (taken when s <= mid)
-  const std::size_t mid = (low + high) / 2;
-  const bool above = s.value() > sel[mid].value;
-  cost += s.load() + Cost::of(Instr::ldc, sel[mid].value) + Cost::of(Instr::gt) + cj(!above);
-  return above ? case_tests(cost, s, sel, mid + 1, high, none) : case_tests(cost, s, sel, low, mid, none);
+  // the largest dense run, sel[best_low..best_high]
+  std::size_t best_low = 0, best_high = 0, best_size = 0;
+  if (!no_tables && n >= kCaseJumpTableValues) {
+    for (std::size_t i = low; i < low + n - kCaseSequentialValues; ++i) {
+      const auto max_accept = static_cast<std::uint32_t>(high - i + 1) * kCaseDensity;
+      for (std::size_t j = i + std::max(best_size, kCaseJumpTableValues - 1); j <= high; ++j) {
+        const std::uint32_t diff = static_cast<std::uint32_t>(sel[j].value) - static_cast<std::uint32_t>(sel[i].value);
+        if (diff > max_accept) break;
+        const std::size_t size = j - i + 1;
+        if (diff <= kCaseDensity * static_cast<std::uint32_t>(size)) {
+          best_low = i;
+          best_high = j;
+          best_size = size;
+        }
+      }
+    }
+  }
+  if (best_size == 0) {
+    // binary chop: `s; ldc mid; gt; cj lower` (taken when s <= mid)
+    const std::size_t mid = (low + high) / 2;
+    const bool above = s.value() > sel[mid].value;
+    cost += s.load() + Cost::of(Instr::ldc, sel[mid].value) + Cost::of(Instr::gt) + cj(!above);
+    return above ? case_select(cost, s, sel, mid + 1, high, none, true) : case_select(cost, s, sel, low, mid, none, true);
+  }
+  // the table's bounds: `ldc low; s; gt; eqc 0; cj below` and `s; ldc high; gt; eqc 0; cj above`
+  const std::int32_t first = sel[best_low].value, last = sel[best_high].value;
+  if (first != std::numeric_limits<std::int32_t>::min()) {
+    const bool below = s.value() < first;
+    cost += Cost::of(Instr::ldc, first) + s.load() + Cost::of(Instr::gt) + Cost::of(Instr::eqc, 0) + cj(below);
+    if (below) return best_low > low ? case_select(cost, s, sel, low, best_low - 1, none, false) : none;
+  }
+  if (last != std::numeric_limits<std::int32_t>::max()) {
+    const bool above = s.value() > last;
+    cost += s.load() + Cost::of(Instr::ldc, last) + Cost::of(Instr::gt) + Cost::of(Instr::eqc, 0) + cj(above);
+    if (above) return best_high < high ? case_select(cost, s, sel, best_high + 1, high, none, false) : none;
+  }
+  // the jump into the table: `s; [ldc low; diff;] ldc scale; prod; ldc table; ldpi; bsub; gcall`,
+  // then the entry's j (to the branch, or to the ELSE for a value not selected)
+  cost += s.load();
+  if (first != 0) cost += Cost::of(Instr::ldc, first) + Cost::of(Instr::diff);
+  cost += Cost::of(Instr::ldc, kCaseTableEntryBytes) + Cost::of(Instr::prod_base) + Cost::cycles_only(prod_extra(kCaseTableEntryBytes)) +
+          Cost::of(Instr::ldc, 2) + Cost::of(Instr::ldpi) + Cost::of(Instr::bsub) + Cost::of(Instr::gcall) +
+          Cost::of(Instr::j, kCaseTableJumpOffset);
+  for (std::size_t i = best_low; i <= best_high; ++i) {
+    if (sel[i].value == s.value()) return sel[i].branch;
+  }
+  return none;
 }
 
 // `branches`: a list of lists of selection values (initializer lists, or vectors from the occam
@@ -258,7 +308,6 @@ std::size_t case_of(Workspace& ws, const Word& selector, const Branches& branche
     ++b;
   }
   if (sel.empty()) throw std::logic_error("CASE: no selection values");
-  if (sel.size() >= kCaseJumpTableValues) throw std::logic_error("CASE: 13 or more values (occ21 may emit a jump table; not modelled)");
   std::sort(sel.begin(), sel.end(), [](const Selection& x, const Selection& y) { return x.value < y.value; });
   for (std::size_t i = 1; i < sel.size(); ++i) {
     if (sel[i].value == sel[i - 1].value) throw std::logic_error("CASE: a selection value twice");
@@ -272,7 +321,7 @@ std::size_t case_of(Workspace& ws, const Word& selector, const Branches& branche
     s = Word::local(ws, selector.value(), t, selector.type());
   }
   const std::size_t none = b;
-  const std::size_t chosen = case_tests(cost, s, sel, 0, sel.size() - 1, none);
+  const std::size_t chosen = case_select(cost, s, sel, 0, sel.size() - 1, none, false);
   if (chosen == none && !has_else) throw RunTimeError("CASE: no selection matches and no ELSE");
   ws.charge(cost + Cost::of(Instr::j));  // the branch's closing j
   return chosen;

@@ -20,7 +20,7 @@ enum class Instr : std::uint8_t {
   taltwt_ready, taltwt_wait, enbc_ready, enbc_not_ready, enbs, enbt, disc, diss, dist,
   startp, endp, stopp, runp, in_base, out_base, outword, in_link, out_link, outword_link, testerr,
   // integer code of the kernel SDK (costed_int.hpp, control_flow.hpp, ...)
-  bsub, lb, sb, csub0, ladd, lsub, wsubdb, bcnt, lend_loop, lend_exit,
+  bsub, lb, sb, csub0, ladd, lsub, wsubdb, bcnt, lend_loop, lend_exit, gcall,
   // FPU (§4); REAL32 = sn, REAL64 = db; "typ" column
   fpldnlsn, fpldnldb, fpldzerosn, fpldzerodb, fpstnlsn, fpstnldb, fpstnli32,
   fpldnladdsn, fpldnladddb, fpldnlmulsn, fpldnlmuldb,
@@ -136,6 +136,7 @@ inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> k
     {"bcnt", 3, 2, 0, "T4NB §2b 2 + pfix (opr #34)", 'M'},
     {"lend (loops)", 11, 2, 4, "T4NB, DZ §2b 10 + pfix (opr #21); count and index read and written", 'M'},
     {"lend (exits)", 6, 2, 2, "T4NB, DZ §2b 5 + pfix (opr #21); count read and written", 'M'},
+    {"gcall", 4, 1, 0, "T4NB §2b (opr 6)", 'M'},
     {"fpldnlsn", 3, 2, 1, "T4NB §4 2 + pfix", 'M'},
     {"fpldnldb", 4, 2, 2, "T4NB §4 3 + pfix", 'M'},
     {"fpldzerosn", 3, 2, 0, "T4NB §4 2 + pfix", 'M'},
@@ -182,7 +183,7 @@ constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std:
 
 // The table is indexed by Instr: a row out of place would price another instruction.
 static_assert(info(Instr::testerr).name == "testerr" && info(Instr::outword_link).name == "outword (link channel)" && info(Instr::bsub).name == "bsub" &&
-              info(Instr::lend_exit).name == "lend (exits)" && info(Instr::fpldnlsn).name == "fpldnlsn" &&
+              info(Instr::lend_exit).name == "lend (exits)" && info(Instr::gcall).name == "gcall" && info(Instr::fpldnlsn).name == "fpldnlsn" &&
               info(Instr::fpudivby2).name == "fpudivby2" && info(Instr::move_base).name == "move (w = 0)" &&
               info(Instr::fpusqrtlast).name == "fpusqrtlast" && info(Instr::norm_zero).name == "norm (A = B = 0)" &&
               info(Instr::fpremstep).name == "fpremstep");

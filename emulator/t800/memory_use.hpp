@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <unordered_set>
 
 #include "emulator/t800/cost_table.hpp"
 #include "emulator/t800/memory.hpp"
@@ -38,6 +39,10 @@ class MemoryUse {
     return true;
   }
 
+  // True the first time a piece of code known by its address runs on this processor (the
+  // occam interpreter's statements).
+  bool first_run(const void* code) { return code_.insert(code).second; }
+
   std::uint64_t code_bytes() const { return code_bytes_; }
   std::size_t processes() const { return parts_.size(); }
   // The words of all processes' workspaces at their peaks (they may all be live at once).
@@ -50,6 +55,7 @@ class MemoryUse {
  private:
   std::map<const void*, std::unique_ptr<ProcessPart>> parts_;  // summed only: the order is irrelevant
   std::set<std::string, std::less<>> routines_;
+  std::unordered_set<const void*> code_;
   std::uint64_t code_bytes_ = 0;
 };
 

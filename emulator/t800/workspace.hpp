@@ -194,8 +194,19 @@ class CodeOnce {
     saved_ = part_->repeats;
     part_->repeats = ws.memory().use->first_call(routine) ? 0 : saved_ + 1;
   }
+  // The same for a piece of code known by its address: an occam statement, counted the first
+  // time it runs on the processor.
+  CodeOnce(Workspace& ws, const void* code) : part_(ws.memory_use()) {
+    if (part_ == nullptr) return;
+    saved_ = part_->repeats;
+    part_->repeats = ws.memory().use->first_run(code) ? 0 : saved_ + 1;
+  }
   ~CodeOnce() {
     if (part_ != nullptr) part_->repeats = saved_;
+  }
+  // What this code charges from here on is its code running again (a loop's next iteration).
+  void repeat() {
+    if (part_ != nullptr) part_->repeats = saved_ + 1;
   }
   CodeOnce(const CodeOnce&) = delete;
   CodeOnce& operator=(const CodeOnce&) = delete;

@@ -170,3 +170,45 @@ TEST_CASE("IF of a BOOL variable tests it with ldl before the cj") {
   check({"", "BOOL g:\nINT x:\n", "g := FALSE\n", "IF\n  NOT g\n    x := 1\n  TRUE\n    x := 2\n", print("x")}, "1 ",
         lg + eqc0 + not_taken + cyc(Instr::ldc, 1) + stl + j);
 }
+
+namespace {
+// CASE a with options 0..13 (x := 20 + v) and ELSE (x := 1): 14 dense values, a jump table.
+std::string case_of_14() {
+  std::string s = "CASE a\n";
+  for (int v = 0; v < 14; ++v) s += "  " + std::to_string(v) + "\n    x := " + std::to_string(20 + v) + "\n";
+  return s + "  ELSE\n    x := 1\n";
+}
+// The table's bounds (F8): `ldc 0; ldl a; gt; eqc 0; cj` and `ldl a; ldc 13; gt; eqc 0; cj`.
+const std::int64_t below_test = cyc(Instr::ldc, 0) + la + gt + eqc0;
+const std::int64_t above_test = la + cyc(Instr::ldc, 13) + gt + eqc0;
+// The jump: `ldl a; ldc 2; prod; ldc 2; ldpi; bsub; gcall` (prod's A is 2: b = 1), the entry's
+// `pfix; j`.
+const std::int64_t table_jump = la + cyc(Instr::ldc, 2) + cyc(Instr::prod_base) + 1 + cyc(Instr::ldc, 2) + cyc(Instr::ldpi) +
+                                cyc(Instr::bsub) + cyc(Instr::gcall) + cyc(Instr::j, 16);
+}  // namespace
+
+TEST_CASE("CASE of 13 or more dense values is occ21's jump table") {
+  const std::int64_t branch = stl_x + j;  // x := 20 + v, then the branch's closing j
+  check({"", kDecls, "a := 3\n", case_of_14(), print("x")}, "23 ",
+        below_test + not_taken + above_test + not_taken + table_jump + cyc(Instr::ldc, 23) + branch);
+  check({"", kDecls, "a := 13\n", case_of_14(), print("x")}, "33 ",
+        below_test + not_taken + above_test + not_taken + table_jump + cyc(Instr::ldc, 33) + branch);
+  // above the table: its cj goes straight to the ELSE
+  check({"", kDecls, "a := 20\n", case_of_14(), print("x")}, "1 ",
+        below_test + not_taken + above_test + taken + cyc(Instr::ldc, 1) + branch);
+  // below it: the first cj
+  check({"", kDecls, "a := -4\n", case_of_14(), print("x")}, "1 ", below_test + taken + cyc(Instr::ldc, 1) + branch);
+  CHECK(table_jump == 21);
+}
+
+TEST_CASE("CASE of 13 spread-out values has no table: a binary chop") {
+  // 0, 10, ..., 120: 120 apart, more than 3 entries a value; the chop tests the middle (60)
+  // first, then 90, then sequential tests among 70, 80, 90 (F6, F7)
+  std::string s = "CASE a\n";
+  for (int v = 0; v <= 120; v += 10) s += "  " + std::to_string(v) + "\n    x := " + std::to_string(v / 10) + "\n";
+  const std::int64_t chop_mid = la + cyc(Instr::ldc, 60) + gt + not_taken;  // 80 > 60: no jump
+  const std::int64_t chop_90 = la + cyc(Instr::ldc, 90) + gt + taken;       // 80 <= 90: to the lower half
+  const std::int64_t seq_70 = cyc(Instr::ldc, 70) + la + cyc(Instr::diff) + not_taken;
+  const std::int64_t seq_80 = cyc(Instr::ldc, 80) + la + cyc(Instr::diff) + taken;
+  check({"", kDecls, "a := 80\n", s, print("x")}, "8 ", chop_mid + chop_90 + seq_70 + seq_80 + cyc(Instr::ldc, 8) + stl_x + j);
+}

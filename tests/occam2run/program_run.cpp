@@ -108,6 +108,7 @@ Run run_source(const std::string& source, Priority priority, const std::string& 
   r.end = kernel.now();
   r.end_cycles = cpu.clock().cycles_in(kernel.now() - sim::Time::zero());
   r.processes = interpreter->process_times();
+  r.code_bytes = cpu.memory_use().code_bytes();
   kernel.destroy_unfinished();
   interpreter.reset();
   return r;

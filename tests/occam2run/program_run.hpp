@@ -29,6 +29,7 @@ struct Run {
   std::uint64_t end_cycles = 0;   // the emulated time when the run stopped, in cycles
   t800emu::sim::Time end;
   std::vector<t800emu::occam2run::ProcessTime> processes;  // the interpreter's per-process time
+  std::uint64_t code_bytes = 0;  // the processor's code on the memory map
 };
 
 // Compiles `source` as the file "t.occ" (occam2::compile_text) and runs its last PROC on one

@@ -3,8 +3,10 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
+#include "emulator/occam2run/predefined_run.hpp"
 #include "emulator/t800/costed_int.hpp"
 #include "occam_kernels/maths/inmos_maths.hpp"
 
@@ -531,10 +533,14 @@ t800::Operand<F> predefined_real(Ctx& cx, Activation& a, const Expr& e) {
     cx.ws.charge(c + t800::selector_cost(Instr::fpusqrtlast));
     return stack<F>(cx, v, arg.depth);
   }
-  // SIN, COS, DSIN, DCOS: the maths library's own code, as the C++ kernels call it
+  // the maths library's own code, as the C++ kernels call it (predefined_run.cpp's table)
   const F v = pass_argument<F>(cx, a, x);
   t800::Fp<F> r = [&] {
-    if constexpr (std::is_same_v<F, float>) return n == "SIN" ? kernels::SIN_body(cx.ws, v) : kernels::COS_body(cx.ws, v);
+    if constexpr (std::is_same_v<F, float>) {
+      const Real32Routine routine = real32_library_routine(n);
+      if (routine == nullptr) throw std::logic_error(n + " is not a costed REAL32 library routine");
+      return routine(cx.ws, v);
+    }
     else return n == "DSIN" ? kernels::DSIN_body(cx.ws, v) : kernels::DCOS_body(cx.ws, v);
   }();
   return r.operand();

@@ -1,12 +1,28 @@
 #include "emulator/occam2run/predefined_run.hpp"
 
 #include <array>
+#include <utility>
+
+#include "occam_kernels/maths/inmos_maths.hpp"
 
 namespace t800emu::occam2run {
 
 namespace {
-constexpr std::array<std::string_view, 8> kCosted = {"SIN", "COS", "DSIN", "DCOS", "ABS", "DABS", "SQRT", "DSQRT"};
-}
+
+// TAN, ATAN2 and POWER stay refused: on a T800 their main paths call REAL32OP, the integer
+// IEEE32OP of the compiler library (forall/r32op.occ, ie32op.occ), which is not transliterated.
+constexpr std::array<std::string_view, 17> kCosted = {
+    "SIN", "COS", "DSIN", "DCOS", "ATAN", "ASIN", "ACOS", "EXP", "ALOG", "ALOG10",
+    "SINH", "COSH", "TANH", "ABS", "DABS", "SQRT", "DSQRT"};
+
+const std::array<std::pair<std::string_view, Real32Routine>, 11> kReal32Routines = {{
+    {"SIN", &kernels::SIN_body}, {"COS", &kernels::COS_body}, {"ATAN", &kernels::ATAN_body},
+    {"ASIN", &kernels::ASIN_body}, {"ACOS", &kernels::ACOS_body}, {"EXP", &kernels::EXP_body},
+    {"ALOG", &kernels::ALOG_body}, {"ALOG10", &kernels::ALOG10_body}, {"SINH", &kernels::SINH_body},
+    {"COSH", &kernels::COSH_body}, {"TANH", &kernels::TANH_body},
+}};
+
+}  // namespace
 
 bool is_costed_predefined(std::string_view name) {
   for (std::string_view n : kCosted) {
@@ -22,6 +38,13 @@ std::string costed_predefined_list() {
     out += n;
   }
   return out;
+}
+
+Real32Routine real32_library_routine(std::string_view name) {
+  for (const auto& [n, routine] : kReal32Routines) {
+    if (n == name) return routine;
+  }
+  return nullptr;
 }
 
 }  // namespace t800emu::occam2run

@@ -1,14 +1,22 @@
 #pragma once
 // The predefined routines a running program may call: those whose cost the kernels derive
-// (the maths library's SIN/COS/DSIN/DCOS, transliterated line by line) and those that are one
-// FPU instruction or a few (ABS: fpuabs; SQRT: the fpusqrt sequence). The front end knows more (emulator/occam2/predefined.cpp); a
-// program calling one of the others is refused before it runs (docs/occam.md).
+// (the maths library's routines, transliterated line by line: occam_kernels/maths/) and those
+// that are one FPU instruction or a few (ABS: fpuabs; SQRT: the fpusqrt sequence). The front
+// end knows more (emulator/occam2/predefined.cpp); a program calling one of the others is
+// refused before it runs (docs/occam.md).
 #include <string>
 #include <string_view>
+
+#include "emulator/t800/costed.hpp"
 
 namespace t800emu::occam2run {
 
 bool is_costed_predefined(std::string_view name);
-std::string costed_predefined_list();  // "SIN, COS, DSIN, DCOS, ABS, DABS, SQRT, DSQRT"
+std::string costed_predefined_list();  // "SIN, COS, ..., ABS, DABS, SQRT, DSQRT"
+
+// The library body of a one-argument REAL32 maths routine (SIN, COS, ATAN, EXP, ...), called
+// once its argument is passed in a word; nullptr for any other name.
+using Real32Routine = t800::Fp<float> (*)(t800::Workspace& caller, float x);
+Real32Routine real32_library_routine(std::string_view name);
 
 }  // namespace t800emu::occam2run

@@ -33,6 +33,8 @@ enum class Instr : std::uint8_t {
   move_base,
   // square root, selector ops (§4): REAL32 first, 2 steps, last; REAL64 first, 5 steps, last
   fpusqrtfirst, fpusqrtstep, fpusqrtlast,
+  // ORDERED (x, y) of the maths library's IEEECOMPARE (§4)
+  fpordered,
   count
 };
 
@@ -172,6 +174,7 @@ inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> k
     {"fpusqrtfirst", 27, 0, 0, "T4NB §4 (selector op); the step count a square root takes is a recollection (t800-timing.md §4, L)", 'M'},
     {"fpusqrtstep", 42, 0, 0, "T4NB §4 (selector op)", 'M'},
     {"fpusqrtlast", 8, 0, 0, "T4NB §4 (selector op)", 'M'},
+    {"fpordered", 4, 2, 0, "T4NB §4 3 + pfix", 'M'},
 }};
 
 constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std::size_t>(i)]; }
@@ -180,7 +183,7 @@ constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std:
 static_assert(info(Instr::testerr).name == "testerr" && info(Instr::outword_link).name == "outword (link channel)" && info(Instr::bsub).name == "bsub" &&
               info(Instr::lend_exit).name == "lend (exits)" && info(Instr::fpldnlsn).name == "fpldnlsn" &&
               info(Instr::fpudivby2).name == "fpudivby2" && info(Instr::move_base).name == "move (w = 0)" &&
-              info(Instr::fpusqrtlast).name == "fpusqrtlast" && info(Instr::norm_zero).name == "norm (A = B = 0)");
+              info(Instr::fpusqrtlast).name == "fpusqrtlast" && info(Instr::fpordered).name == "fpordered" && info(Instr::norm_zero).name == "norm (A = B = 0)");
 
 // The operand-dependent part of the double-length shifts and of norm (t800-timing.md §2b,
 // [T4NB]), added to their rows' base (n = 0) with Workspace::op_plus. lshl/lshr take n+3 cycles

@@ -13,9 +13,16 @@ namespace t800emu::kernels {
 
 namespace {
 
-constexpr std::array<LibraryRoutine, 4> kRoutines = {{
+constexpr std::array<LibraryRoutine, 13> kRoutines = {{
     {"SIN", "REAL32"}, {"COS", "REAL32"}, {"DSIN", "REAL64"}, {"DCOS", "REAL64"},
+    {"ATAN", "REAL32"}, {"ASIN", "REAL32"}, {"ACOS", "REAL32"}, {"EXP", "REAL32"}, {"ALOG", "REAL32"},
+    {"ALOG10", "REAL32"}, {"SINH", "REAL32"}, {"COSH", "REAL32"}, {"TANH", "REAL32"},
 }};
+
+// The REAL32 routines from ATAN on, by their bodies (the argument passed with ldl x first).
+using Real32Body = t800::Fp<float> (*)(t800::Workspace&, float);
+constexpr std::array<Real32Body, 9> kReal32Bodies = {
+    &ATAN_body, &ASIN_body, &ACOS_body, &EXP_body, &ALOG_body, &ALOG10_body, &SINH_body, &COSH_body, &TANH_body};
 
 // A process that is never started: the costed code only charges cycles into it.
 template <class F, class Call>
@@ -38,6 +45,14 @@ std::optional<CallCost> call_cost(std::string_view name, double arg) {
   if (name == "COS") return measure<float>(kRoutines[1], arg, [](t800::Workspace& ws, const Real32& x) { return COS(ws, x); });
   if (name == "DSIN") return measure<double>(kRoutines[2], arg, [](t800::Workspace& ws, const Real64& x) { return DSIN(ws, x); });
   if (name == "DCOS") return measure<double>(kRoutines[3], arg, [](t800::Workspace& ws, const Real64& x) { return DCOS(ws, x); });
+  for (std::size_t i = 0; i < kReal32Bodies.size(); ++i) {
+    if (name != kRoutines[4 + i].name) continue;
+    const Real32Body body = kReal32Bodies[i];
+    return measure<float>(kRoutines[4 + i], arg, [body](t800::Workspace& ws, const Real32& x) {
+      ws.op(t800::Instr::ldl, x.slot());
+      return body(ws, x.value());
+    });
+  }
   return std::nullopt;
 }
 

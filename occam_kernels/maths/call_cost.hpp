@@ -9,7 +9,7 @@
 namespace t800emu::kernels {
 
 struct LibraryRoutine {
-  std::string_view name;       // the occam name: SIN, COS, DSIN, DCOS
+  std::string_view name;       // the occam name: SIN, COS, DSIN, DCOS, ATAN, EXP, ...
   std::string_view precision;  // REAL32 or REAL64
 };
 

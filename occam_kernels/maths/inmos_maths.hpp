@@ -34,6 +34,19 @@ Fp<float> COS_body(Workspace& caller, float x);
 Fp<double> DSIN_body(Workspace& caller, double x);
 Fp<double> DCOS_body(Workspace& caller, double x);
 
+// The other REAL32 routines of snglmath.lib, called the same way (VAL REAL32 X in a word):
+// inmos_maths_atan.cpp (atanfl.occ), inmos_maths_asin_acos.cpp (asinfl.occ, acosfl.occ),
+// inmos_maths_exp_log.cpp (expfl.occ, alogfl.occ), inmos_maths_hyperbolic.cpp (hyperfl.occ).
+Fp<float> ATAN_body(Workspace& caller, float x);
+Fp<float> ASIN_body(Workspace& caller, float x);
+Fp<float> ACOS_body(Workspace& caller, float x);
+Fp<float> EXP_body(Workspace& caller, float x);
+Fp<float> ALOG_body(Workspace& caller, float x);
+Fp<float> ALOG10_body(Workspace& caller, float x);
+Fp<float> SINH_body(Workspace& caller, float x);
+Fp<float> COSH_body(Workspace& caller, float x);
+Fp<float> TANH_body(Workspace& caller, float x);
+
 // COS and SIN in a kernel's own precision: the REAL32 library's, or DCOS and DSIN for REAL64.
 template <class F, class X>
 Fp<F> cos_of(Workspace& caller, const X& x) {

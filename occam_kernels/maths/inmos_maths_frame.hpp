@@ -13,6 +13,9 @@ namespace t800emu::kernels::inmos_library {
 // A library routine lies far from the caller's code: its call offset needs two pfix bytes
 // (docs/calibration.md lists this assumption and what it moves).
 inline constexpr std::int64_t kLibraryCallOffset = 0x400;
+// A routine called from the same source file (ATAN's nested ReducedATan, hyperfl.occ's local
+// exp, ALOG10's ALOG) lies next to its caller: its offset needs one pfix byte.
+inline constexpr std::int64_t kNearCallOffset = 0x80;
 
 // The frame of a library function: its locals from offset 0 (allocated in `ws` before enter()),
 // then the return address the call instruction saves, then the parameter (allocated after).
@@ -21,12 +24,14 @@ struct Frame {
   t800::Workspace ws;
   std::string_view routine;
   std::optional<t800::CodeOnce> once;  // the routine's code counts once on a processor (memory map)
-  Frame(t800::Workspace& c, std::string_view name) : caller(c), ws(t800::Workspace::SameProcess{}, c), routine(name) {}
+  std::int64_t call_offset;
+  Frame(t800::Workspace& c, std::string_view name, std::int64_t offset = kLibraryCallOffset)
+      : caller(c), ws(t800::Workspace::SameProcess{}, c), routine(name), call_offset(offset) {}
 
   // call; ajw -size (one nfix).
   void enter() {
     ws.allocate(1);  // Iptr saved by call
-    caller.op(t800::Instr::call, kLibraryCallOffset);
+    caller.op(t800::Instr::call, call_offset);
     once.emplace(ws, routine);
     ws.op(t800::Instr::ajw, -static_cast<std::int64_t>(ws.size_words()));
   }

@@ -72,6 +72,29 @@ TEST_CASE("SIN of a REAL32 variable costs the library call and the store of its 
         library("COS", 0.5) + store);
 }
 
+TEST_CASE("ATAN, EXP, ALOG and the other REAL32 library routines run from occam like SIN") {
+  // REAL32 x, y as for SIN: call_cost's cycles (its `ldl x` included) and the store of y
+  const std::int64_t store = cyc(Instr::ldlp, 1) + cyc(Instr::fpstnlsn) + cyc(Instr::fpchkerr);
+  struct Case {
+    const char* name;
+    const char* arg;
+    double x;
+    const char* printed;  // a millionfold, rounded, from the known values
+  };
+  // atan 0.5 = 0.4636476090, exp 1 = 2.7182818285, ln 2 = 0.6931471806, log10 2 = 0.3010299957,
+  // asin 0.5 = pi/6 = 0.5235987756, acos 0.5 = pi/3 = 1.0471975512, sinh 0.5 = 0.5210953055,
+  // cosh 0.5 = 1.1276259652, tanh 0.5 = 0.4621171573
+  for (const Case& c : {Case{"ATAN", "0.5", 0.5, "463648 "}, Case{"EXP", "1.0", 1.0, "2718282 "},
+                        Case{"ALOG", "2.0", 2.0, "693147 "}, Case{"ALOG10", "2.0", 2.0, "301030 "},
+                        Case{"ASIN", "0.5", 0.5, "523599 "}, Case{"ACOS", "0.5", 0.5, "1047198 "},
+                        Case{"SINH", "0.5", 0.5, "521095 "}, Case{"COSH", "0.5", 0.5, "1127626 "},
+                        Case{"TANH", "0.5", 0.5, "462117 "}}) {
+    check({"", "REAL32 x, y:\n", std::string("x := ") + c.arg + "(REAL32)\n", std::string("y := ") + c.name + " (x)\n",
+           print("INT ROUND (y * 1000000.0(REAL32))")},
+          c.printed, library(c.name, c.x) + store);
+  }
+}
+
 TEST_CASE("COS of a REAL32 expression passes it through a temporary") {
   // x + x, then ldlp t; fpstnlsn; ldl t (t = 2, the next free slot) in place of call_cost's ldl x
   const std::int64_t sum = cyc(Instr::ldlp, 0) + cyc(Instr::fpldnlsn) + cyc(Instr::ldlp, 0) + cyc(Instr::fpldnladdsn);

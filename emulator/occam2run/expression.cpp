@@ -541,7 +541,11 @@ t800::Operand<F> predefined_real(Ctx& cx, Activation& a, const Expr& e) {
       if (routine == nullptr) throw std::logic_error(n + " is not a costed REAL32 library routine");
       return routine(cx.ws, v);
     }
-    else return n == "DSIN" ? kernels::DSIN_body(cx.ws, v) : kernels::DCOS_body(cx.ws, v);
+    else {
+      const Real64Routine routine = real64_library_routine(n);
+      if (routine == nullptr) throw std::logic_error(n + " is not a costed REAL64 library routine");
+      return routine(cx.ws, v);
+    }
   }();
   return r.operand();
 }

@@ -9,10 +9,10 @@ namespace t800emu::occam2run {
 
 namespace {
 
-// TAN, ATAN2 and POWER stay refused: on a T800 their main paths call REAL32OP, the integer
+// TAN, ATAN2 and POWER stay refused (and the REAL64 routines but DSIN, DCOS, DASIN, DACOS): on a T800 their main paths call REAL32OP, the integer
 // IEEE32OP of the compiler library (forall/r32op.occ, ie32op.occ), which is not transliterated.
-constexpr std::array<std::string_view, 17> kCosted = {
-    "SIN", "COS", "DSIN", "DCOS", "ATAN", "ASIN", "ACOS", "EXP", "ALOG", "ALOG10",
+constexpr std::array<std::string_view, 19> kCosted = {
+    "SIN", "COS", "DSIN", "DCOS", "DASIN", "DACOS", "ATAN", "ASIN", "ACOS", "EXP", "ALOG", "ALOG10",
     "SINH", "COSH", "TANH", "ABS", "DABS", "SQRT", "DSQRT"};
 
 const std::array<std::pair<std::string_view, Real32Routine>, 11> kReal32Routines = {{
@@ -20,6 +20,11 @@ const std::array<std::pair<std::string_view, Real32Routine>, 11> kReal32Routines
     {"ASIN", &kernels::ASIN_body}, {"ACOS", &kernels::ACOS_body}, {"EXP", &kernels::EXP_body},
     {"ALOG", &kernels::ALOG_body}, {"ALOG10", &kernels::ALOG10_body}, {"SINH", &kernels::SINH_body},
     {"COSH", &kernels::COSH_body}, {"TANH", &kernels::TANH_body},
+}};
+
+const std::array<std::pair<std::string_view, Real64Routine>, 4> kReal64Routines = {{
+    {"DSIN", &kernels::DSIN_body}, {"DCOS", &kernels::DCOS_body}, {"DASIN", &kernels::DASIN_body},
+    {"DACOS", &kernels::DACOS_body},
 }};
 
 }  // namespace
@@ -42,6 +47,13 @@ std::string costed_predefined_list() {
 
 Real32Routine real32_library_routine(std::string_view name) {
   for (const auto& [n, routine] : kReal32Routines) {
+    if (n == name) return routine;
+  }
+  return nullptr;
+}
+
+Real64Routine real64_library_routine(std::string_view name) {
+  for (const auto& [n, routine] : kReal64Routines) {
     if (n == name) return routine;
   }
   return nullptr;

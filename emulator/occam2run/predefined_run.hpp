@@ -18,5 +18,8 @@ std::string costed_predefined_list();  // "SIN, COS, ..., ABS, DABS, SQRT, DSQRT
 // once its argument is passed in a word; nullptr for any other name.
 using Real32Routine = t800::Fp<float> (*)(t800::Workspace& caller, float x);
 Real32Routine real32_library_routine(std::string_view name);
+// The same for a REAL64 routine (DSIN, DCOS, DASIN, DACOS), its argument passed by reference.
+using Real64Routine = t800::Fp<double> (*)(t800::Workspace& caller, double x);
+Real64Routine real64_library_routine(std::string_view name);
 
 }  // namespace t800emu::occam2run

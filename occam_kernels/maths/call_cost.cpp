@@ -13,10 +13,11 @@ namespace t800emu::kernels {
 
 namespace {
 
-constexpr std::array<LibraryRoutine, 13> kRoutines = {{
+constexpr std::array<LibraryRoutine, 15> kRoutines = {{
     {"SIN", "REAL32"}, {"COS", "REAL32"}, {"DSIN", "REAL64"}, {"DCOS", "REAL64"},
     {"ATAN", "REAL32"}, {"ASIN", "REAL32"}, {"ACOS", "REAL32"}, {"EXP", "REAL32"}, {"ALOG", "REAL32"},
     {"ALOG10", "REAL32"}, {"SINH", "REAL32"}, {"COSH", "REAL32"}, {"TANH", "REAL32"},
+    {"DASIN", "REAL64"}, {"DACOS", "REAL64"},
 }};
 
 // The REAL32 routines from ATAN on, by their bodies (the argument passed with ldl x first).
@@ -53,6 +54,14 @@ std::optional<CallCost> call_cost(std::string_view name, double arg) {
       return body(ws, x.value());
     });
   }
+  const auto by_reference = [](Fp<double> (*body)(t800::Workspace&, double)) {
+    return [body](t800::Workspace& ws, const Real64& x) {
+      ws.op(t800::Instr::ldlp, x.slot());
+      return body(ws, x.value());
+    };
+  };
+  if (name == "DASIN") return measure<double>(kRoutines[13], arg, by_reference(&DASIN_body));
+  if (name == "DACOS") return measure<double>(kRoutines[14], arg, by_reference(&DACOS_body));
   return std::nullopt;
 }
 

@@ -46,6 +46,10 @@ Fp<float> ALOG10_body(Workspace& caller, float x);
 Fp<float> SINH_body(Workspace& caller, float x);
 Fp<float> COSH_body(Workspace& caller, float x);
 Fp<float> TANH_body(Workspace& caller, float x);
+// REAL64 routines of dblmath.lib (VAL REAL64 X by reference): inmos_maths_dasin_dacos.cpp
+// (dasinfl.occ, dacosfl.occ).
+Fp<double> DASIN_body(Workspace& caller, double x);
+Fp<double> DACOS_body(Workspace& caller, double x);
 
 // COS and SIN in a kernel's own precision: the REAL32 library's, or DCOS and DSIN for REAL64.
 template <class F, class X>

@@ -1,4 +1,5 @@
-// PROC and FUNCTION calls and the maths library's SIN, COS, DSIN run from occam source: values
+// PROC and FUNCTION calls and the maths library's routines (SIN, COS, DSIN, ATAN, EXP, ALOG, ...,
+// DASIN, DACOS) run from occam source: values
 // worked out by hand (the sines from their known values), cycles summed from docs/cost-model.md
 // "occam 2 programs" (PROC and FUNCTION calls) and, for the library, kernels::call_cost (the
 // library's own cycles from the argument's load to the result on the FPU stack) plus the
@@ -111,6 +112,15 @@ TEST_CASE("DSIN of a REAL64 variable passes its address and costs the library ca
   // sin 0.85 = 0.7512804051
   check({"", "REAL64 x, y:\n", "x := 0.85(REAL64)\n", "y := DSIN (x)\n", print("INT ROUND (y * 1000000.0(REAL64))")}, "751280 ",
         library("DSIN", 0.85) + store);
+}
+
+TEST_CASE("DASIN and DACOS of a REAL64 variable pass its address like DSIN") {
+  const std::int64_t store = cyc(Instr::ldlp, 2) + cyc(Instr::fpstnldb) + cyc(Instr::fpchkerr);
+  // asin 0.3 = 0.3046926540, acos 0.3 = 1.2661036728
+  check({"", "REAL64 x, y:\n", "x := 0.3(REAL64)\n", "y := DASIN (x)\n", print("INT ROUND (y * 1000000.0(REAL64))")}, "304693 ",
+        library("DASIN", 0.3) + store);
+  check({"", "REAL64 x, y:\n", "x := 0.3(REAL64)\n", "y := DACOS (x)\n", print("INT ROUND (y * 1000000.0(REAL64))")}, "1266104 ",
+        library("DACOS", 0.3) + store);
 }
 
 // A VAL of a constant at the top level is a constant in the code (docs/cost-model.md "occam 2

@@ -143,8 +143,7 @@ const Path kReduce = kLoadLocal + kMulConst +
 // The exp kernel after the reduction (expfl.occ and hyperfl.occ's exp): Z, GPZ, the rational
 // form passed to SCALEB with (INT N) + 1, SCALEB for 1 <= N + 1 <= 126 (one WHILE pass), the
 // result stored to RWork.
-Path exp_kernel(const Path& call_scaleb_from) {
-  (void)call_scaleb_from;
+Path exp_kernel() {
   const Path z = kLoadLocal + kMulLocal + kStore;                              // Z := XWork * XWork
   const Path gpz = kLoadLocal + kMulConst + kAddConst + kMulLocal + kStore;    // XWork * ((Z * A0) + A1)
   const Path arg = kLoadLocal + kMulConst + kAddConst +                        // B0 + (Z * B1)
@@ -177,13 +176,13 @@ constexpr std::uint64_t kLshr9Extra = 9;
 
 // ---- values ----------------------------------------------------------------------------------
 
-TEST_CASE("ATAN matches std::atan within 4 ulp", "[maths][real32]") {
+TEST_CASE("maths library: ATAN matches std::atan within 4 ulp", "[maths][real32]") {
   check_values(&kernels::ATAN_body, atan_d, grid(-1.0f, 1.0f, 2001));
   check_values(&kernels::ATAN_body, atan_d, grid(-100.0f, 100.0f, 2001));
   check_values(&kernels::ATAN_body, atan_d, {1e-6f, -3e-5f, 0.2679f, 0.268f, 1e6f, -2e7f, 3e38f});
 }
 
-TEST_CASE("ASIN and ACOS match std::asin and std::acos within 4 ulp", "[maths][real32]") {
+TEST_CASE("maths library: ASIN and ACOS match std::asin and std::acos within 4 ulp", "[maths][real32]") {
   check_values(&kernels::ASIN_body, asin_d, grid(-1.0f, 1.0f, 2001));
   // ACOS near 1 is near 0: its error is checked in ulps of pi/2 there (absolute), elsewhere
   // relative.
@@ -197,12 +196,12 @@ TEST_CASE("ASIN and ACOS match std::asin and std::acos within 4 ulp", "[maths][r
   CHECK(worst <= kUlpBound * ulp_pi_by_2);
 }
 
-TEST_CASE("EXP matches std::exp within 4 ulp", "[maths][real32]") {
+TEST_CASE("maths library: EXP matches std::exp within 4 ulp", "[maths][real32]") {
   check_values(&kernels::EXP_body, exp_d, grid(-87.0f, 88.5f, 3001));
   check_values(&kernels::EXP_body, exp_d, grid(-1.0f, 1.0f, 2001));
 }
 
-TEST_CASE("ALOG and ALOG10 match std::log and std::log10 within 4 ulp", "[maths][real32]") {
+TEST_CASE("maths library: ALOG and ALOG10 match std::log and std::log10 within 4 ulp", "[maths][real32]") {
   // away from 1, where the result is not near 0
   check_values(&kernels::ALOG_body, log_d, grid(1.5f, 1000.0f, 3001));
   check_values(&kernels::ALOG_body, log_d, grid(1e-3f, 0.7f, 3001));
@@ -218,7 +217,7 @@ TEST_CASE("ALOG and ALOG10 match std::log and std::log10 within 4 ulp", "[maths]
   CHECK(worst <= kUlpBound * 0x1p-23);
 }
 
-TEST_CASE("SINH, COSH and TANH match std::sinh, std::cosh and std::tanh within 4 ulp", "[maths][real32]") {
+TEST_CASE("maths library: SINH, COSH and TANH match std::sinh, std::cosh and std::tanh within 4 ulp", "[maths][real32]") {
   for (const auto& xs : {grid(-1.0f, 1.0f, 2001), grid(-89.0f, 89.0f, 3001)}) {
     check_values(&kernels::SINH_body, sinh_d, xs);
     check_values(&kernels::COSH_body, cosh_d, xs);
@@ -228,7 +227,7 @@ TEST_CASE("SINH, COSH and TANH match std::sinh, std::cosh and std::tanh within 4
 
 // ---- special cases, as the occam source defines them ------------------------------------------
 
-TEST_CASE("ATAN of infinities is +-PiBy2, of a NaN the NaN", "[maths][real32]") {
+TEST_CASE("maths library: ATAN of infinities is +-PiBy2, of a NaN the NaN", "[maths][real32]") {
   const float pi_by_2 = std::bit_cast<float>(0x3FC90FDBu);
   CHECK(call(&kernels::ATAN_body, kInf).value == pi_by_2);
   CHECK(call(&kernels::ATAN_body, -kInf).value == -pi_by_2);
@@ -236,7 +235,7 @@ TEST_CASE("ATAN of infinities is +-PiBy2, of a NaN the NaN", "[maths][real32]") 
   CHECK(bits_equal(call(&kernels::ATAN_body, kNaN).value, 0x7FC00001u));
 }
 
-TEST_CASE("ASIN and ACOS outside [-1, 1] are undefined.NaN; at +-1 the constants", "[maths][real32]") {
+TEST_CASE("maths library: ASIN and ACOS outside [-1, 1] are undefined.NaN; at +-1 the constants", "[maths][real32]") {
   for (float x : {1.0000001f, -2.0f, kInf, -kInf}) {
     CHECK(bits_equal(call(&kernels::ASIN_body, x).value, kUndefinedNaN));
     CHECK(bits_equal(call(&kernels::ACOS_body, x).value, kUndefinedNaN));
@@ -248,7 +247,7 @@ TEST_CASE("ASIN and ACOS outside [-1, 1] are undefined.NaN; at +-1 the constants
   CHECK(bits_equal(call(&kernels::ASIN_body, kNaN).value, 0x7FC00001u));
 }
 
-TEST_CASE("EXP overflows to RInf, underflows to Zero; of -Inf Zero, of +Inf RInf", "[maths][real32]") {
+TEST_CASE("maths library: EXP overflows to RInf, underflows to Zero; of -Inf Zero, of +Inf RInf", "[maths][real32]") {
   CHECK(call(&kernels::EXP_body, 89.0f).value == kInf);  // X > XMax
   CHECK(call(&kernels::EXP_body, -104.0f).value == 0.0f);  // PosX > XMin
   CHECK(call(&kernels::EXP_body, kInf).value == kInf);
@@ -257,7 +256,7 @@ TEST_CASE("EXP overflows to RInf, underflows to Zero; of -Inf Zero, of +Inf RInf
   CHECK(call(&kernels::EXP_body, 0.0f).value == 1.0f);
 }
 
-TEST_CASE("ALOG of X <= 0 and of infinities is undefined.NaN; ALOG10 keeps the NaN", "[maths][real32]") {
+TEST_CASE("maths library: ALOG of X <= 0 and of infinities is undefined.NaN; ALOG10 keeps the NaN", "[maths][real32]") {
   for (float x : {0.0f, -0.0f, -1.0f, kInf, -kInf}) {
     CHECK(bits_equal(call(&kernels::ALOG_body, x).value, kUndefinedNaN));
     CHECK(bits_equal(call(&kernels::ALOG10_body, x).value, kUndefinedNaN));
@@ -266,7 +265,7 @@ TEST_CASE("ALOG of X <= 0 and of infinities is undefined.NaN; ALOG10 keeps the N
   CHECK(bits_equal(call(&kernels::ALOG_body, kNaN).value, 0x7FC00001u));
 }
 
-TEST_CASE("SINH and COSH beyond XMax are infinite, TANH beyond its XMax +-1", "[maths][real32]") {
+TEST_CASE("maths library: SINH and COSH beyond XMax are infinite, TANH beyond its XMax +-1", "[maths][real32]") {
   CHECK(call(&kernels::SINH_body, 90.0f).value == kInf);
   CHECK(call(&kernels::SINH_body, -90.0f).value == -kInf);
   CHECK(call(&kernels::SINH_body, -kInf).value == -kInf);  // transmitted
@@ -283,7 +282,7 @@ TEST_CASE("SINH and COSH beyond XMax are infinite, TANH beyond its XMax +-1", "[
 // ATAN (0.2): finite, |X| <= 1, X >= 0: Result := ReducedATan (XWork); 0.2 < 2 - sqrt(3), so
 // not reduced. ATAN frame: Result 0, XWork 1, order 2, Iptr 3, X 4; ReducedATan: RWork 0,
 // XWork 1, G 2, Reduced 3, Iptr 4, X 5.
-TEST_CASE("ATAN (0.2) costs the hand-summed instruction sequence of its path", "[maths][real32][costs]") {
+TEST_CASE("maths library: ATAN (0.2) costs the hand-summed instruction sequence of its path", "[maths][real32][costs]") {
   const Path reduced_atan =
       Path{{Instr::ldl, 0}} + kNearCall + kEnter +                      // ldl XWork; call
       kLoadLocal + kLoadConst + Path{{Instr::fpgt, 0}, {Instr::cj_taken, 0}} +  // X > TwoSubR3
@@ -311,7 +310,7 @@ TEST_CASE("ATAN (0.2) costs the hand-summed instruction sequence of its path", "
 
 // ASIN (0.3) and ACOS (0.3): |X| <= 1/2, the TRUE branch. Frame: Result 0, XWork 1, Y 2, G 3,
 // RWork 4, Iptr 5, X 6.
-TEST_CASE("ASIN (0.3) and ACOS (0.3) cost the hand-summed sequence of their path", "[maths][real32][costs]") {
+TEST_CASE("maths library: ASIN (0.3) and ACOS (0.3) cost the hand-summed sequence of their path", "[maths][real32][costs]") {
   const Path guards = Path{{Instr::ldl, 0}} + kFarCall + kEnter + kNotFinite +
                       kLoadLocal + kAbs + kStore +                      // VAL XWork IS ABS (X)
                       kGreaterConstFalse +                              // XWork > One
@@ -335,12 +334,12 @@ TEST_CASE("ASIN (0.3) and ACOS (0.3) cost the hand-summed sequence of their path
 
 // EXP (1.0): N = 1, SCALEB by 2^(N + 1) in one WHILE pass. EXP frame: RWork 0, PosX 1, XWork 2,
 // Z 3, GPZ 4, order 5, N 6, Iptr 7, X 8; SCALEB: X 0, m 1, temp 2, Z.int 3, Iptr 4, Y 5, n 6.
-TEST_CASE("EXP (1.0) costs the hand-summed instruction sequence of its path", "[maths][real32][costs]") {
+TEST_CASE("maths library: EXP (1.0) costs the hand-summed instruction sequence of its path", "[maths][real32][costs]") {
   const Path path = Path{{Instr::ldl, 0}} + kFarCall + kEnter + kNotFinite +
                     kLoadLocal + kAbs + kStore +                        // VAL PosX IS ABS (X)
                     kGreaterConstFalse +                                // X > XMax
                     kGreaterConstFalse +                                // PosX > XMin
-                    kReduce + exp_kernel({}) + kLeave;
+                    kReduce + exp_kernel() + kLeave;
   const Call c = call(&kernels::EXP_body, 1.0f);
   INFO("hand-summed: " << sum(path) + kLshr9Extra << " cycles");
   CHECK(c.cycles == sum(path) + kLshr9Extra);
@@ -351,7 +350,7 @@ TEST_CASE("EXP (1.0) costs the hand-summed instruction sequence of its path", "[
 // the ZNum branch, then N /= 0: the REAL64 N ln 2 term. ALOG frame: RWork 0, XWork 1, Z 2,
 // ZNum 3, ZDen 4, W 5, N 6, Iptr 7, X 8; FLOATING.UNPACK: n 0, X 1, exp 2, frac 3, places 4,
 // Iptr 5, Y 6.
-TEST_CASE("ALOG (2.0) and ALOG10 (2.0) cost the hand-summed sequence of their path", "[maths][real32][costs]") {
+TEST_CASE("maths library: ALOG (2.0) and ALOG10 (2.0) cost the hand-summed sequence of their path", "[maths][real32][costs]") {
   const Path unpack =
       Path{{Instr::ldl, 0}} + kFarCall + kEnter +
       Path{{Instr::ldc, 0}, {Instr::ldl, 0}, {Instr::dup, 0}, {Instr::bsub, 0},  // 0, Y << 1
@@ -404,7 +403,7 @@ TEST_CASE("ALOG (2.0) and ALOG10 (2.0) cost the hand-summed sequence of their pa
 // SINH (0.5), TANH (0.3): the polynomial branches; COSH (0.5): hyperfl.occ's exp. SINH frame:
 // Result 0, XWork 1, EX 2, G 3, Iptr 4, X 5; COSH: Result 0, XWork 1, EX 2, Iptr 3, X 4;
 // exp: RWork 0, XWork 1, Z 2, GPZ 3, N 4, Iptr 5, X 6; TANH: RWork 0, XWork 1, G 2, order 3.
-TEST_CASE("SINH (0.5), COSH (0.5) and TANH (0.3) cost the hand-summed sequence of their path", "[maths][real32][costs]") {
+TEST_CASE("maths library: SINH (0.5), COSH (0.5) and TANH (0.3) cost the hand-summed sequence of their path", "[maths][real32][costs]") {
   const Path head = Path{{Instr::ldl, 0}} + kFarCall + kEnter + kNotFinite + kLoadLocal + kAbs + kStore;
   const Path sinh = head + kGreaterConstFalse + kGreaterConstFalse +     // XWork > XMax, > XBig
                     kLoadConst + kLoadLocal + Path{{Instr::fpgt, 0}, {Instr::eqc, 0}, {Instr::cj_taken, 0}} +  // XWork >= One
@@ -412,7 +411,7 @@ TEST_CASE("SINH (0.5), COSH (0.5) and TANH (0.3) cost the hand-summed sequence o
                     // X + (X * (G * (((P1 * G) + P0) / (G + Q0))))
                     kLoadConst + kMulLocal + kAddConst + kLoadLocal + kAddConst + Path{{Instr::fpdivsn, 0}} +
                     kMulLocal + kMulLocal + kAddLocal + kStore + kLeave;
-  const Path exp = Path{{Instr::ldl, 0}} + kNearCall + kEnter + kReduce + exp_kernel({}) + kLeave;
+  const Path exp = Path{{Instr::ldl, 0}} + kNearCall + kEnter + kReduce + exp_kernel() + kLeave;
   const Path cosh = head + kGreaterConstFalse + kGreaterConstFalse +
                     exp + kStore +                                       // VAL EX IS exp (XWork)
                     // DIVBY2 (EX + (One/EX))

@@ -75,7 +75,7 @@ Path times(int n, const Path& p) {
 
 }  // namespace
 
-TEST_CASE("DASIN and DACOS match std::asin and std::acos within 8 ulp", "[maths][real64]") {
+TEST_CASE("maths library: DASIN and DACOS match std::asin and std::acos within 8 ulp", "[maths][real64]") {
   double worst_asin = 0, worst_acos = 0;
   for (int i = 0; i <= 4000; ++i) {
     const double x = -1.0 + i / 2000.0;
@@ -95,7 +95,7 @@ TEST_CASE("DASIN and DACOS match std::asin and std::acos within 8 ulp", "[maths]
   CHECK(worst_abs <= kUlpBound * 0x1p-52);  // 8 ulp of pi/2's binade, [1, 2)
 }
 
-TEST_CASE("DASIN and DACOS outside [-1, 1] are Dundefined.NaN; at +-1 the constants", "[maths][real64]") {
+TEST_CASE("maths library: DASIN and DACOS outside [-1, 1] are Dundefined.NaN; at +-1 the constants", "[maths][real64]") {
   constexpr std::uint64_t kDUndefinedNaN = 0x7FF0000200000000ull;
   for (double x : {1.0000000000000002, -3.0, std::numeric_limits<double>::infinity()}) {
     CHECK(std::bit_cast<std::uint64_t>(call(&kernels::DASIN_body, x).value) == kDUndefinedNaN);
@@ -111,7 +111,7 @@ TEST_CASE("DASIN and DACOS outside [-1, 1] are Dundefined.NaN; at +-1 the consta
 
 // DASIN (0.3) and DACOS (0.3): the TRUE branch. Frame: Result 0-1, XWork 2-3, Y 4-5, G 6-7,
 // Iptr 8, the address of X 9.
-TEST_CASE("DASIN (0.3) and DACOS (0.3) cost the hand-summed sequence of their path", "[maths][real64][costs]") {
+TEST_CASE("maths library: DASIN (0.3) and DACOS (0.3) cost the hand-summed sequence of their path", "[maths][real64][costs]") {
   const Path load_x = {{Instr::ldl, 0}, {Instr::fpldnldb, 0}};  // X by reference: ldl; fpldnldb
   const Path load_local = {{Instr::ldlp, 0}, {Instr::fpldnldb, 0}};
   const Path load_const = {{Instr::ldc, 1}, {Instr::ldpi, 0}, {Instr::fpldnldb, 0}};

@@ -35,6 +35,8 @@ enum class Instr : std::uint8_t {
   fpusqrtfirst, fpusqrtstep, fpusqrtlast,
   // remainder (§4a): fpremfirst, then fpremstep while the quotient has bits left
   fpremfirst, fpremstep,
+  // ORDERED (x, y) of the maths library's IEEECOMPARE (§4)
+  fpordered,
   count
 };
 
@@ -177,6 +179,7 @@ inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> k
     {"fpusqrtlast", 8, 0, 0, "T4NB §4 (selector op)", 'M'},
     {"fpremfirst", 37, 2, 0, "T4NB §4 36 (typ) + pfix (opr #8F, not a selector op)", 'M'},
     {"fpremstep", 33, 2, 0, "T4NB §4 32 (typ) + pfix (opr #90)", 'M'},
+    {"fpordered", 4, 2, 0, "T4NB §4 3 + pfix", 'M'},
 }};
 
 constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std::size_t>(i)]; }
@@ -186,7 +189,7 @@ static_assert(info(Instr::testerr).name == "testerr" && info(Instr::outword_link
               info(Instr::lend_exit).name == "lend (exits)" && info(Instr::gcall).name == "gcall" && info(Instr::fpldnlsn).name == "fpldnlsn" &&
               info(Instr::fpudivby2).name == "fpudivby2" && info(Instr::move_base).name == "move (w = 0)" &&
               info(Instr::fpusqrtlast).name == "fpusqrtlast" && info(Instr::norm_zero).name == "norm (A = B = 0)" &&
-              info(Instr::fpremstep).name == "fpremstep");
+              info(Instr::fpremstep).name == "fpremstep" && info(Instr::fpordered).name == "fpordered");
 
 // The operand-dependent part of the double-length shifts and of norm (t800-timing.md §2b,
 // [T4NB]), added to their rows' base (n = 0) with Workspace::op_plus. lshl/lshr take n+3 cycles

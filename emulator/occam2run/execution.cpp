@@ -8,6 +8,7 @@
 #include "emulator/occam/alt.hpp"
 #include "emulator/occam/par.hpp"
 #include "emulator/occam/timer.hpp"
+#include "emulator/occam2run/intrinsics.hpp"
 #include "emulator/t800/control_flow.hpp"
 #include "emulator/t800/costed_array.hpp"
 
@@ -682,6 +683,8 @@ void run_statement(Ctx& cx, Activation& a, const Process& p) {
     case ProcessKind::Assign:
       if (p.targets.size() == 1 && p.values.size() == 1) {
         assign(cx, a, *p.targets[0], *p.values[0]);
+      } else if (p.values.size() == 1 && p.values[0]->kind == ExprKind::Call && p.values[0]->decl->kind == DeclKind::Predefined) {
+        intrinsic_assign(cx, a, *p.values[0], p.targets);  // hi, lo := LONGPROD (x, y, 0)
       } else if (p.values.size() == 1 && p.values[0]->kind == ExprKind::Call) {
         // a, b := f(x): the results, then each stored
         const auto results = call_function(cx, a, *p.values[0]);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "emulator/occam2run/intrinsics.hpp"
 #include "emulator/t800/costed_int.hpp"
 #include "occam_kernels/maths/inmos_maths.hpp"
 
@@ -303,6 +304,7 @@ Word eval_word(Ctx& cx, Activation& a, const Expr& e) {
       return w.as(word_type(prim));
     }
     case ExprKind::Call: {
+      if (e.decl->kind == DeclKind::Predefined) return intrinsic_word(cx, a, e);
       const auto results = call_function(cx, a, e);
       const std::int32_t v = read_word(results.front().data(), prim);
       return Word::code(&cx.ws, v, Cost{}, 1, word_type(prim));  // left in A by the call (charged)
@@ -419,6 +421,7 @@ Cond eval_cond(Ctx& cx, Activation& a, const Expr& e) {
       return Cond::leaf(w.value() != 0, c, true, c + Cost::of(Instr::eqc, 0), true, nullptr);
     }
     case ExprKind::Call: {
+      if (e.decl->kind == DeclKind::Predefined) return intrinsic_cond(cx, a, e);
       const auto results = call_function(cx, a, e);
       const bool v = read_word(results.front().data(), Prim::Bool) != 0;
       return Cond::leaf(v, Cost{}, true, Cost::of(Instr::eqc, 0), true, nullptr);
@@ -604,6 +607,7 @@ t800::Operand<F> eval_real(Ctx& cx, Activation& a, const Expr& e) {
       return word_to_real<F>(cx, eval_word(cx, a, x), e.mode);
     }
     case ExprKind::Call: {
+      if (e.decl->kind == DeclKind::Predefined && is_intrinsic(e.decl->name)) return intrinsic_real<F>(cx, a, e);
       if (e.decl->kind == DeclKind::Predefined) return predefined_real<F>(cx, a, e);
       const auto results = call_function(cx, a, e);
       return stack<F>(cx, read_as<F>(results.front().data()), 1);  // RESULT left on the FPU stack

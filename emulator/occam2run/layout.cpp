@@ -223,7 +223,7 @@ class Walker {
     if (e.kind == ExprKind::Call && e.decl != nullptr && e.decl->kind == DeclKind::Predefined &&
         !is_costed_predefined(e.decl->name)) {
       diagnostics_.error(ErrorClass::Unsupported, e.pos,
-                         e.decl->name + " is not costed yet, so a program calling it is not run, expected one of " +
+                         e.decl->name + " is not costed yet" + refusal_reason(e.decl->name) + ", so a program calling it is not run, expected one of " +
                              costed_predefined_list());
     }
     for (const auto& o : e.operands) {

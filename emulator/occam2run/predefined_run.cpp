@@ -2,10 +2,17 @@
 
 #include <array>
 
+#include "emulator/occam2run/intrinsics.hpp"
+
 namespace t800emu::occam2run {
 
 namespace {
-constexpr std::array<std::string_view, 8> kCosted = {"SIN", "COS", "DSIN", "DCOS", "ABS", "DABS", "SQRT", "DSQRT"};
+// the maths library's and the FPU's, then those occ21 compiles inline (intrinsics.cpp)
+constexpr std::array<std::string_view, 36> kCosted = {
+    "SIN",       "COS",        "DSIN",       "DCOS",        "ABS",        "DABS",       "SQRT",     "DSQRT",   "LONGADD",
+    "LONGSUB",   "LONGSUM",    "LONGDIFF",   "LONGPROD",    "LONGDIV",    "SHIFTRIGHT", "SHIFTLEFT", "NORMALISE", "ASHIFTRIGHT",
+    "ASHIFTLEFT", "ROTATERIGHT", "ROTATELEFT", "FRACMUL",    "MULBY2",     "DMULBY2",    "DIVBY2",   "DDIVBY2", "FPINT",
+    "DFPINT",    "ISNAN",      "DISNAN",     "NOTFINITE",   "DNOTFINITE", "ORDERED",    "DORDERED", "MINUSX",  "DMINUSX"};
 }
 
 bool is_costed_predefined(std::string_view name) {
@@ -13,6 +20,11 @@ bool is_costed_predefined(std::string_view name) {
     if (n == name) return true;
   }
   return false;
+}
+
+std::string refusal_reason(std::string_view name) {
+  if (is_library_call(name)) return " (occ21 calls its library routine, not inline code)";
+  return "";
 }
 
 std::string costed_predefined_list() {

@@ -1,7 +1,8 @@
 #pragma once
 // The predefined routines a running program may call: those whose cost the kernels derive
 // (the maths library's SIN/COS/DSIN/DCOS, transliterated line by line) and those that are one
-// FPU instruction or a few (ABS: fpuabs; SQRT: the fpusqrt sequence). The front end knows more (emulator/occam2/predefined.cpp); a
+// FPU instruction or a few (ABS: fpuabs; SQRT: the fpusqrt sequence), and those occ21 compiles
+// inline (intrinsics.hpp: LONGADD ... FRACMUL, MULBY2 ... MINUSX). The front end knows more (emulator/occam2/predefined.cpp); a
 // program calling one of the others is refused before it runs (docs/occam.md).
 #include <string>
 #include <string_view>
@@ -9,6 +10,9 @@
 namespace t800emu::occam2run {
 
 bool is_costed_predefined(std::string_view name);
-std::string costed_predefined_list();  // "SIN, COS, DSIN, DCOS, ABS, DABS, SQRT, DSQRT"
+std::string costed_predefined_list();  // "SIN, COS, DSIN, DCOS, ABS, DABS, SQRT, DSQRT, LONGADD, ..."
+// Why a routine that is not costed is refused, beyond "not costed yet": " (occ21 calls its
+// library routine, not inline code)" for COPYSIGN, LOGB, SCALEB, NEXTAFTER and their D twins.
+std::string refusal_reason(std::string_view name);
 
 }  // namespace t800emu::occam2run

@@ -33,6 +33,8 @@ enum class Instr : std::uint8_t {
   move_base,
   // square root, selector ops (§4): REAL32 first, 2 steps, last; REAL64 first, 5 steps, last
   fpusqrtfirst, fpusqrtstep, fpusqrtlast,
+  // FRACMUL's fractional multiply (§2b) and ORDERED's test (§4): occ21-asm emits both inline
+  fmul, fpordered,
   count
 };
 
@@ -172,6 +174,11 @@ inline constexpr std::array<InstrInfo, static_cast<std::size_t>(Instr::count)> k
     {"fpusqrtfirst", 27, 0, 0, "T4NB §4 (selector op); the step count a square root takes is a recollection (t800-timing.md §4, L)", 'M'},
     {"fpusqrtstep", 42, 0, 0, "T4NB §4 (selector op)", 'M'},
     {"fpusqrtlast", 8, 0, 0, "T4NB §4 (selector op)", 'M'},
+    // t800-timing.md §2b lists fmul as "38 (no rounding) / 35 (rounding)", a transcription that
+    // looks inverted (§9). fmul always rounds (occam's FRACMUL is "rounded to nearest"), so the
+    // figure the transcription gives for rounding is taken (docs/cost-model.md).
+    {"fmul", 36, 2, 0, "T4NB 35 (the transcription's 'rounding' figure; conflicts with 38, t800-timing.md §9) + pfix (opr #72)", 'L'},
+    {"fpordered", 4, 2, 0, "T4NB §4 3 + pfix (opr #92)", 'M'},
 }};
 
 constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std::size_t>(i)]; }
@@ -180,7 +187,8 @@ constexpr const InstrInfo& info(Instr i) { return kInstructions[static_cast<std:
 static_assert(info(Instr::testerr).name == "testerr" && info(Instr::outword_link).name == "outword (link channel)" && info(Instr::bsub).name == "bsub" &&
               info(Instr::lend_exit).name == "lend (exits)" && info(Instr::fpldnlsn).name == "fpldnlsn" &&
               info(Instr::fpudivby2).name == "fpudivby2" && info(Instr::move_base).name == "move (w = 0)" &&
-              info(Instr::fpusqrtlast).name == "fpusqrtlast" && info(Instr::norm_zero).name == "norm (A = B = 0)");
+              info(Instr::fpusqrtlast).name == "fpusqrtlast" && info(Instr::norm_zero).name == "norm (A = B = 0)" &&
+              info(Instr::fpordered).name == "fpordered");
 
 // The operand-dependent part of the double-length shifts and of norm (t800-timing.md §2b,
 // [T4NB]), added to their rows' base (n = 0) with Workspace::op_plus. lshl/lshr take n+3 cycles

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "occam_kernels/maths/inmos_maths_frame.hpp"
+#include "occam_kernels/maths/inmos_real32_support.hpp"
 
 namespace t800emu::kernels {
 
@@ -40,18 +41,7 @@ const Const<float> kR0{2.601903036E-6f}, kR1{-1.980741872E-4f}, kR2{8.333025139E
 }
 
 // The NaN/Inf branch of SIN and COS: IF ISNAN (X) RWork := X  TRUE RWork := undefined.NaN.
-void non_finite(Workspace& ws, Real32& rwork, const Real32& x) {
-  load(x);
-  ws.op(Instr::fpnan);
-  const bool nan = std::isnan(x.value());
-  ws.cj(!nan);
-  if (nan) {
-    rwork = x;
-    ws.op(Instr::j);
-  } else {
-    t800::assign_constant(rwork, kUndefinedNaN);
-  }
-}
+void non_finite(Workspace& ws, Real32& rwork, const Real32& x) { inmos_library::not_finite_result(ws, rwork, x, kUndefinedNaN); }
 
 // The common part of SIN and COS once XWork is reduced: clamp or polynomial.
 [[gnu::always_inline]] inline void primary_range(Workspace& ws, Real32& rwork, Real32& xwork, Real32& g) {

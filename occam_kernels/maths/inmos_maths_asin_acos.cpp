@@ -41,16 +41,7 @@ Fp<float> body(Workspace& caller, float X, Which which) {
   const bool nf = t800::not_finite(x);  // IF NOTFINITE (X)
   ws.cj(!nf);
   if (nf) {
-    load(x);  // IF ISNAN (X)
-    ws.op(Instr::fpnan);
-    const bool nan = std::isnan(X);
-    ws.cj(!nan);
-    if (nan) {
-      result = x;
-      ws.op(Instr::j);
-    } else {
-      t800::assign_constant(result, kUndefinedNaN);
-    }
+    inmos_library::not_finite_result(ws, result, x, kUndefinedNaN);
     ws.op(Instr::j);
     return f.leave(result);
   }

@@ -89,15 +89,7 @@ Fp<float> atan_body(Workspace& caller, float X) {
   const bool nf = t800::not_finite(x);  // IF NOTFINITE (X)
   ws.cj(!nf);
   if (nf) {
-    // order := IEEECOMPARE (X, Zero); CASE order: each selection tested in turn
-    const int o = inmos_library::ieee_compare_with_zero(ws, x);
-    order.store(o);
-    for (int k : {-1, 1, 2}) {
-      order.load();
-      ws.op(Instr::eqc, k);
-      ws.cj(o != k);
-      if (o == k) break;
-    }
+    const int o = inmos_library::compare_with_zero_case(ws, order, x);  // order := IEEECOMPARE (X, Zero); CASE order
     if (o == 2) {
       result = x;  // transmit NaN
     } else {

@@ -44,15 +44,7 @@ Fp<float> exp_body(Workspace& caller, float X) {
   const bool nf = t800::not_finite(x);  // IF NOTFINITE (X)
   ws.cj(!nf);
   if (nf) {
-    // order := IEEECOMPARE (X, Zero); CASE order: each selection tested in turn
-    const int o = inmos_library::ieee_compare_with_zero(ws, x);
-    order.store(o);
-    for (int k : {-1, 1, 2}) {
-      order.load();
-      ws.op(Instr::eqc, k);
-      ws.cj(o != k);
-      if (o == k) break;
-    }
+    const int o = inmos_library::compare_with_zero_case(ws, order, x);  // order := IEEECOMPARE (X, Zero); CASE order
     if (o == 2) {
       rwork = x;
     } else {
@@ -98,16 +90,7 @@ Fp<float> alog_body(Workspace& caller, float X, std::int64_t call_offset = inmos
   const bool nf = t800::not_finite(x);  // IF NOTFINITE (X)
   ws.cj(!nf);
   if (nf) {
-    load(x);  // IF ISNAN (X)
-    ws.op(Instr::fpnan);
-    const bool nan = std::isnan(X);
-    ws.cj(!nan);
-    if (nan) {
-      rwork = x;
-      ws.op(Instr::j);
-    } else {
-      t800::assign_constant(rwork, kUndefinedNaN);  // +Inf or -Inf
-    }
+    inmos_library::not_finite_result(ws, rwork, x, kUndefinedNaN);  // +Inf or -Inf
     ws.op(Instr::j);
     return f.leave(rwork);
   }

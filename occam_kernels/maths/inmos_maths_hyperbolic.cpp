@@ -129,16 +129,7 @@ Fp<float> cosh_body(Workspace& caller, float X) {
   const bool nf = t800::not_finite(x);  // IF NOTFINITE (X)
   ws.cj(!nf);
   if (nf) {
-    load(x);  // IF ISNAN (X)
-    ws.op(Instr::fpnan);
-    const bool nan = std::isnan(X);
-    ws.cj(!nan);
-    if (nan) {
-      result = x;
-      ws.op(Instr::j);
-    } else {
-      t800::assign_constant(result, kRInf);
-    }
+    inmos_library::not_finite_result(ws, result, x, kRInf);
     ws.op(Instr::j);
     return f.leave(result);
   }
@@ -173,14 +164,7 @@ Fp<float> tanh_body(Workspace& caller, float X) {
   const bool nf = t800::not_finite(x);  // IF NOTFINITE (X)
   ws.cj(!nf);
   if (nf) {
-    const int o = inmos_library::ieee_compare_with_zero(ws, x);  // order := IEEECOMPARE (X, Zero)
-    order.store(o);
-    for (int k : {-1, 1, 2}) {  // CASE order: each selection tested in turn
-      order.load();
-      ws.op(Instr::eqc, k);
-      ws.cj(o != k);
-      if (o == k) break;
-    }
+    const int o = inmos_library::compare_with_zero_case(ws, order, x);  // order := IEEECOMPARE (X, Zero); CASE order
     if (o == 2) {
       rwork = x;
     } else {

@@ -274,4 +274,29 @@ void floating_unpack(Workspace& caller, const Real32& arg, Int32& n_out, Real32&
   x_out = Fp<float>(caller, std::bit_cast<float>(x.value()), 1);
 }
 
+void not_finite_result(t800::Workspace& ws, t800::Real32& result, const t800::Real32& x, float infinite) {
+  load(x);  // IF ISNAN (X)
+  ws.op(t800::Instr::fpnan);
+  const bool nan = std::isnan(x.value());
+  ws.cj(!nan);
+  if (nan) {
+    result = x;
+    ws.op(t800::Instr::j);
+  } else {
+    t800::assign_constant(result, infinite);
+  }
+}
+
+int compare_with_zero_case(t800::Workspace& ws, t800::Int32& order, const t800::Real32& x) {
+  const int o = ieee_compare_with_zero(ws, x);
+  order.store(o);
+  for (int k : {-1, 1, 2}) {
+    order.load();
+    ws.op(t800::Instr::eqc, k);
+    ws.cj(o != k);
+    if (o == k) break;
+  }
+  return o;
+}
+
 }  // namespace t800emu::kernels::inmos_library

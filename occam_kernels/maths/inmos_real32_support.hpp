@@ -34,6 +34,14 @@ void pass_word(t800::Workspace& caller, const t800::Fp<float>& x);
 // (forall/r32gt.occ, r32eq.occ V1.3: ASM fpgt / fpeq).
 int ieee_compare_with_zero(t800::Workspace& ws, const t800::Real32& x);
 
+// The opening of a routine whose X is not finite: IF ISNAN (X) -> result := X (the NaN passed
+// on), TRUE -> result := `infinite` (X an infinity). X a REAL32 parameter of `ws`.
+void not_finite_result(t800::Workspace& ws, t800::Real32& result, const t800::Real32& x, float infinite);
+
+// order := IEEECOMPARE (X, Zero), then `CASE order` over -1, 1, 2 in turn (`ldl order; eqc k;
+// cj`): the order, stored in `order`.
+int compare_with_zero_case(t800::Workspace& ws, t800::Int32& order, const t800::Real32& x);
+
 // SCALEB (Y, n) (forall/rscaleb.occ V1.1, 32-bit): Y an expression on the FPU stack, n the INT
 // variable `n_word` plus `n_add` (EXP passes (INT N) + 1). The result is on the FPU stack.
 t800::Fp<float> scaleb(t800::Workspace& ws, t800::Fp<float> y, const t800::Int32& n_word, std::int32_t n_add);

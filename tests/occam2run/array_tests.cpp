@@ -10,19 +10,6 @@ using namespace occam2run_test;
 
 namespace {
 
-void check_value(const Program& p, const std::string& printed) {
-  INFO(p.setup << p.construct);
-  CHECK(run_with_output(p).screen == printed);
-}
-void check_cycles(const Program& p, std::int64_t cycles) {
-  INFO(p.setup << p.construct);
-  CHECK(construct_cycles(p) == cycles);
-}
-void check(const Program& p, const std::string& printed, std::int64_t cycles) {
-  check_value(p, printed);
-  check_cycles(p, cycles);
-}
-
 // [4]INT v: (16 bytes: vector space, its pointer at slot 0) INT i, x: at 1 and 2; v[k] = 10 k
 constexpr const char* kVector = "[4]INT v:\nINT i, x:\n";
 constexpr const char* kFill = "SEQ k = 0 FOR 4\n  v[k] := k * 10\ni, x := 2, 7\n";

@@ -10,19 +10,6 @@ using namespace occam2run_test;
 
 namespace {
 
-void check_value(const Program& p, const std::string& printed, Priority priority = Priority::high) {
-  INFO(p.setup << p.construct);
-  CHECK(run_with_output(p, priority).screen == printed);
-}
-void check_cycles(const Program& p, std::int64_t cycles, Priority priority = Priority::high) {
-  INFO(p.setup << p.construct);
-  CHECK(construct_cycles(p, priority) == cycles);
-}
-void check(const Program& p, const std::string& printed, std::int64_t cycles, Priority priority = Priority::high) {
-  check_value(p, printed, priority);
-  check_cycles(p, cycles, priority);
-}
-
 // A PAR of n branches: the join count and label once, a startp for each branch but the first
 // (its workspace offset -4: one nfix), an endp at the end of each.
 std::int64_t par_overhead(int n) {

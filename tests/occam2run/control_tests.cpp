@@ -9,12 +9,6 @@ using namespace occam2run_test;
 
 namespace {
 
-void check(const Program& p, const std::string& printed, std::int64_t cycles) {
-  INFO(p.setup << p.construct);
-  CHECK(run_with_output(p).screen == printed);
-  CHECK(construct_cycles(p) == cycles);
-}
-
 // INT x, a, b, c, d: slots 0 to 4.
 constexpr const char* kDecls = "INT x, a, b, c, d:\n";
 const std::int64_t la = cyc(Instr::ldl, 1), lb = cyc(Instr::ldl, 2), lc = cyc(Instr::ldl, 3), ld = cyc(Instr::ldl, 4);

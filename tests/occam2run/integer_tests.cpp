@@ -13,12 +13,6 @@ namespace {
 constexpr const char* kXab = "INT x, a, b:\n";
 constexpr std::int64_t x = 0, a = 1, b = 2;
 
-void check(const Program& p, const std::string& printed, std::int64_t cycles) {
-  INFO(p.construct);
-  CHECK(run_with_output(p).screen == printed);
-  CHECK(construct_cycles(p) == cycles);
-}
-
 }  // namespace
 
 TEST_CASE("INT assignment of a constant is ldc k, stl x, with the prefixes of k") {

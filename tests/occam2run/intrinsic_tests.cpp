@@ -26,17 +26,8 @@ std::int64_t long_shift(Instr i, std::int64_t n) { return cyc(i) + (n < 32 ? n :
 // ldc n; fpentry; op
 std::int64_t selector(Instr op) { return static_cast<std::int64_t>(t800emu::t800::selector_cost(op).cycles()); }
 
-void check(const Program& p, const std::string& printed, std::int64_t cycles) {
-  INFO(p.setup << p.construct);
-  CHECK(run_with_output(p).screen == printed);
-  CHECK(construct_cycles(p) == cycles);
-}
-
 void check_failure(const std::string& body, const std::string& failure) {
-  const Run r = run_source(std::string(kMain) + body + ":\n");
-  INFO(body);
-  CHECK_FALSE(r.ended);
-  CHECK(r.failure == failure);
+  check_failure_of(std::string(kMain) + body + ":\n", failure);
 }
 
 }  // namespace

@@ -147,4 +147,26 @@ std::int64_t construct_cycles(const Program& p, Priority priority) {
 
 std::string print(const std::string& e) { return "out.int (" + e + ", screen)\nscreen ! ' '\n"; }
 
+void check_value(const Program& p, const std::string& printed, Priority priority) {
+  INFO(p.top << p.setup << p.construct);
+  CHECK(run_with_output(p, priority).screen == printed);
+}
+
+void check_cycles(const Program& p, std::int64_t cycles, Priority priority) {
+  INFO(p.top << p.setup << p.construct);
+  CHECK(construct_cycles(p, priority) == cycles);
+}
+
+void check(const Program& p, const std::string& printed, std::int64_t cycles, Priority priority) {
+  check_value(p, printed, priority);
+  check_cycles(p, cycles, priority);
+}
+
+void check_failure_of(const std::string& text, const std::string& failure) {
+  const Run r = run_source(text);
+  INFO(text);
+  CHECK_FALSE(r.ended);
+  CHECK(r.failure == failure);
+}
+
 }  // namespace occam2run_test

@@ -63,6 +63,14 @@ Run run_with_output(const Program& p, Priority priority = Priority::high);
 // Both runs must end; a failure is reported through Catch.
 std::int64_t construct_cycles(const Program& p, Priority priority = Priority::high);
 
+// The checks of a construct's test, each reported with the program's parts: what the program
+// printed, the construct's cycles (construct_cycles), both.
+void check_value(const Program& p, const std::string& printed, Priority priority = Priority::high);
+void check_cycles(const Program& p, std::int64_t cycles, Priority priority = Priority::high);
+void check(const Program& p, const std::string& printed, std::int64_t cycles, Priority priority = Priority::high);
+// A whole program (`text`, ending with its last line) stops with `failure`.
+void check_failure_of(const std::string& text, const std::string& failure);
+
 // `out.int (e, screen)` and a space after it: a line for Program::after.
 std::string print(const std::string& e);
 

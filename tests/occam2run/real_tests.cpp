@@ -11,19 +11,6 @@ using namespace occam2run_test;
 
 namespace {
 
-void check_value(const Program& p, const std::string& printed) {
-  INFO(p.setup << p.construct);
-  CHECK(run_with_output(p).screen == printed);
-}
-void check_cycles(const Program& p, std::int64_t cycles) {
-  INFO(p.setup << p.construct);
-  CHECK(construct_cycles(p) == cycles);
-}
-void check(const Program& p, const std::string& printed, std::int64_t cycles) {
-  check_value(p, printed);
-  check_cycles(p, cycles);
-}
-
 // ldc #40; ldpi: a constant's address in the constant table (rule 2: one pfix)
 const std::int64_t constant_address = cyc(Instr::ldc, 0x40) + cyc(Instr::ldpi);
 // ldc n; fpentry; op (rule 14)

@@ -13,12 +13,6 @@ using namespace occam2run_test;
 
 namespace {
 
-void check(const Program& p, const std::string& printed, std::int64_t cycles) {
-  INFO(p.top << p.setup << p.construct);
-  CHECK(run_with_output(p).screen == printed);
-  CHECK(construct_cycles(p) == cycles);
-}
-
 // A PROC defined in the same file: call with one pfix (kProcCallOffset #40).
 const std::int64_t call = cyc(Instr::call, 0x40), ret = cyc(Instr::ret);
 

@@ -12,10 +12,7 @@ namespace {
 constexpr const char* kMain = "PROC main (CHAN OF BYTE keyboard, screen, error)\n";  // line 1
 
 void check_failure(const std::string& body, const std::string& failure) {
-  const Run r = run_source(std::string(kMain) + body + ":\n");
-  INFO(body);
-  CHECK_FALSE(r.ended);
-  CHECK(r.failure == failure);
+  check_failure_of(std::string(kMain) + body + ":\n", failure);
 }
 
 }  // namespace

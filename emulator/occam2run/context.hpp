@@ -50,6 +50,12 @@ struct Interpreter::Context {
       me_->proc = caller_->routine;
       return;
     }
+    if (owner_ && me_->account == nullptr) {
+      // a context that charges nothing (the configuration's, on the environment) may outlive
+      // its process: the network goes before the interpreter
+      records.live.erase(&proc);
+      return;
+    }
     const std::uint64_t now = ProcessRecords::charged(proc);
     settle(now);
     if (owner_) {

@@ -46,6 +46,12 @@ Fp<float> ALOG10_body(Workspace& caller, float x);
 Fp<float> SINH_body(Workspace& caller, float x);
 Fp<float> COSH_body(Workspace& caller, float x);
 Fp<float> TANH_body(Workspace& caller, float x);
+// TAN (tanfl.occ, inmos_maths_tan.cpp), ATAN2 (atanfl.occ, beside ATAN) and POWER (powfl.occ,
+// inmos_maths_power.cpp), which divide or pass NaNs on with REAL32OP (ieee32_op.cpp). A
+// two-argument routine takes its first argument in A, its second in B: the caller has loaded
+// them (ldl second; ldl first).
+Fp<float> TAN_body(Workspace& caller, float x);
+Fp<float> ATAN2_body(Workspace& caller, float u, float v);
 // REAL64 routines of dblmath.lib (VAL REAL64 X by reference): inmos_maths_dasin_dacos.cpp
 // (dasinfl.occ, dacosfl.occ).
 Fp<double> DASIN_body(Workspace& caller, double x);

@@ -438,7 +438,7 @@ int main(int argc, char** argv) {
       ("qd", po::value<std::string>(), "eval: joint velocities, rad/s")
       ("qdd", po::value<std::string>(), "eval: joint accelerations, rad/s^2")
       ("call", po::value<std::string>(), "costs: the maths library routine to cost (SIN, COS, DSIN, DCOS, ATAN, EXP, ...: `t800emu costs` lists them); needs --arg")
-      ("arg", po::value<std::string>(), "costs: the argument of --call, a finite number (radians for SIN and COS)")
+      ("arg", po::value<std::string>(), "costs: the argument of --call, a finite number (radians for SIN and COS); X,Y for a routine of two (ATAN2, POWER, SCALEB: X,N)")
       ("trace-periods", po::value<std::string>(), "FIRST:COUNT, the periods --trace, --vcd and the timelines cover (default 1:10; 1:1 when only --svg or --html asks)");
   po::options_description hidden;
   hidden.add_options()("words", po::value<std::vector<std::string>>(), "command and topology");

@@ -5,11 +5,12 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <variant>
 
 #include "emulator/occam2run/predefined_run.hpp"
 #include "emulator/occam2run/intrinsics.hpp"
 #include "emulator/t800/costed_int.hpp"
-#include "occam_kernels/maths/inmos_maths.hpp"
+#include "occam_kernels/maths/maths_routines.hpp"
 
 namespace t800emu::occam2run {
 
@@ -482,36 +483,65 @@ t800::Operand<F> word_to_real(Ctx& cx, const Word& w, ConversionMode mode) {
   return stack<F>(cx, v, 1);
 }
 
-// The argument of a maths library routine, passed as the C++ kernels pass it (inmos_maths.cpp):
-// a VAL REAL32 by value in a word (`ldl n`; an expression through a temporary: `ldlp t;
-// fpstnlsn; ldl t`), a VAL REAL64 by reference (`ldlp n`; `ldlp t; fpstnldb; ldlp t`).
+// An argument of a maths library routine, made ready as the C++ kernels pass it
+// (inmos_maths.cpp): a VAL REAL32 by value in a word (`ldl n`; an expression stored first to a
+// temporary: `ldlp t; fpstnlsn`, then `ldl t`), a VAL REAL64 by reference (`ldlp n`; `ldlp t;
+// fpstnldb`, then `ldlp t`). The expression's code is charged here; `load` is left for the call,
+// which loads its arguments last first (maths_routines.hpp).
 template <class F>
-F pass_argument(Ctx& cx, Activation& a, const Expr& x) {
+struct Passed {
+  F value;
+  Cost load;
+};
+
+template <class F>
+Passed<F> ready_argument(Ctx& cx, Activation& a, const Expr& x, std::uint16_t temp) {
   constexpr bool single = std::is_same_v<F, float>;
   if (x.kind == ExprKind::Name || x.kind == ExprKind::Subscript) {
     const Loc l = locate(cx, a, x);
     const F v = read_as<F>(l.data);
     switch (l.kind) {
-      case Loc::Kind::local: cx.ws.op(single ? Instr::ldl : Instr::ldlp, l.slot); break;
-      case Loc::Kind::pointer:
-        if (single) cx.ws.charge(Cost::of(Instr::ldl, l.slot) + Cost::of(Instr::ldnl, l.offset));
-        else cx.ws.charge(l.base());
-        break;
-      case Loc::Kind::code: cx.ws.charge(single ? l.base() + Cost::of(Instr::ldnl, 0) : l.base()); break;
-      case Loc::Kind::constant: cx.ws.charge(single ? Cost::of(Instr::ldc, std::bit_cast<std::int32_t>(static_cast<float>(v))) : l.base()); break;
+      case Loc::Kind::local: return {v, Cost::of(single ? Instr::ldl : Instr::ldlp, l.slot)};
+      case Loc::Kind::pointer: return {v, single ? Cost::of(Instr::ldl, l.slot) + Cost::of(Instr::ldnl, l.offset) : l.base()};
+      case Loc::Kind::code: return {v, single ? l.base() + Cost::of(Instr::ldnl, 0) : l.base()};
+      case Loc::Kind::constant: return {v, single ? Cost::of(Instr::ldc, std::bit_cast<std::int32_t>(static_cast<float>(v))) : l.base()};
     }
-    return v;
   }
   const t800::Operand<F> o = eval_real<F>(cx, a, x);
   if (o.kind == t800::Operand<F>::Kind::constant) {
-    if constexpr (single) cx.ws.op(Instr::ldc, std::bit_cast<std::int32_t>(o.value));
-    else cx.ws.charge(t800::detail::kConstantAddress);
-    return o.value;
+    if constexpr (single) return {o.value, Cost::of(Instr::ldc, std::bit_cast<std::int32_t>(o.value))};
+    else return {o.value, t800::detail::kConstantAddress};
   }
-  cx.ws.charge(o.push);
-  const std::uint16_t t = cx.ws.size_words();
-  cx.ws.charge(Cost::of(Instr::ldlp, t) + Cost::of(t800::FpTraits<F>::store) + Cost::of(single ? Instr::ldl : Instr::ldlp, t));
-  return o.value;
+  cx.ws.charge(o.push + Cost::of(Instr::ldlp, temp) + Cost::of(t800::FpTraits<F>::store));
+  return {o.value, Cost::of(single ? Instr::ldl : Instr::ldlp, temp)};
+}
+
+// A maths library routine's call (maths_routines.hpp): its arguments made ready in order, each
+// expression in a temporary of its own, then loaded last first, then the library's code.
+template <class F>
+t800::Fp<F> call_maths_routine(Ctx& cx, Activation& a, const Expr& e, const kernels::MathsRoutine& routine) {
+  const std::uint16_t temp = cx.ws.size_words();
+  const Passed<F> x = ready_argument<F>(cx, a, *e.operands[0], temp);
+  return std::visit(
+      [&](auto body) -> t800::Fp<F> {
+        using Body = decltype(body);
+        if constexpr (std::is_same_v<Body, t800::Fp<F> (*)(t800::Workspace&, F)>) {
+          cx.ws.charge(x.load);
+          return body(cx.ws, x.value);
+        } else if constexpr (std::is_same_v<Body, t800::Fp<F> (*)(t800::Workspace&, F, F)>) {
+          const Passed<F> y = ready_argument<F>(cx, a, *e.operands[1], temp + (std::is_same_v<F, float> ? 1 : 2));
+          cx.ws.charge(y.load + x.load);
+          return body(cx.ws, x.value, y.value);
+        } else if constexpr (std::is_same_v<Body, t800::Fp<F> (*)(t800::Workspace&, F, std::int32_t)>) {
+          const Word n = eval_word(cx, a, *e.operands[1]);
+          t800::detail::check(n);
+          cx.ws.charge(n.load() + x.load);
+          return body(cx.ws, x.value, n.value());
+        } else {
+          throw std::logic_error(e.decl->name + ": the routine's precision is not its call's");
+        }
+      },
+      routine.body);
 }
 
 template <class F>
@@ -536,21 +566,10 @@ t800::Operand<F> predefined_real(Ctx& cx, Activation& a, const Expr& e) {
     cx.ws.charge(c + t800::selector_cost(Instr::fpusqrtlast));
     return stack<F>(cx, v, arg.depth);
   }
-  // the maths library's own code, as the C++ kernels call it (predefined_run.cpp's table)
-  const F v = pass_argument<F>(cx, a, x);
-  t800::Fp<F> r = [&] {
-    if constexpr (std::is_same_v<F, float>) {
-      const Real32Routine routine = real32_library_routine(n);
-      if (routine == nullptr) throw std::logic_error(n + " is not a costed REAL32 library routine");
-      return routine(cx.ws, v);
-    }
-    else {
-      const Real64Routine routine = real64_library_routine(n);
-      if (routine == nullptr) throw std::logic_error(n + " is not a costed REAL64 library routine");
-      return routine(cx.ws, v);
-    }
-  }();
-  return r.operand();
+  // the maths library's own code, as the C++ kernels call it (maths_routines.hpp)
+  const kernels::MathsRoutine* routine = kernels::find_maths_routine(n);
+  if (routine == nullptr) throw std::logic_error(n + " is not a costed library routine");
+  return call_maths_routine<F>(cx, a, e, *routine).operand();
 }
 
 }  // namespace

@@ -8,24 +8,17 @@
 #include <string>
 #include <string_view>
 
-#include "emulator/t800/costed.hpp"
 
 namespace t800emu::occam2run {
 
 bool is_costed_predefined(std::string_view name);
-std::string costed_predefined_list();  // "SIN, COS, DSIN, DCOS, ABS, DABS, SQRT, DSQRT, LONGADD, ..."
+// "SIN, COS, ..., DSIN, ..., ABS, DABS, SQRT, DSQRT, LONGADD, ...": the maths library's
+// (occam_kernels/maths/maths_routines.hpp), then the FPU's and the inline ones.
+std::string costed_predefined_list();
 
 // Why a routine that is not costed is refused, beyond "not costed yet": " (occ21 calls its
 // library routine, not inline code)" for COPYSIGN, LOGB, SCALEB, NEXTAFTER and their D twins.
 std::string refusal_reason(std::string_view name);
 
-
-// The library body of a one-argument REAL32 maths routine (SIN, COS, ATAN, EXP, ...), called
-// once its argument is passed in a word; nullptr for any other name.
-using Real32Routine = t800::Fp<float> (*)(t800::Workspace& caller, float x);
-Real32Routine real32_library_routine(std::string_view name);
-// The same for a REAL64 routine (DSIN, DCOS, DASIN, DACOS), its argument passed by reference.
-using Real64Routine = t800::Fp<double> (*)(t800::Workspace& caller, double x);
-Real64Routine real64_library_routine(std::string_view name);
 
 }  // namespace t800emu::occam2run

@@ -1,68 +1,73 @@
 #include "occam_kernels/maths/call_cost.hpp"
 
-#include <array>
+#include <type_traits>
 
 #include "emulator/occam/process.hpp"
 #include "emulator/sim/kernel.hpp"
 #include "emulator/t800/clock.hpp"
 #include "emulator/t800/costed.hpp"
 #include "emulator/t800/processor.hpp"
-#include "occam_kernels/maths/inmos_maths.hpp"
 
 namespace t800emu::kernels {
 
 namespace {
 
-constexpr std::array<LibraryRoutine, 15> kRoutines = {{
-    {"SIN", "REAL32"}, {"COS", "REAL32"}, {"DSIN", "REAL64"}, {"DCOS", "REAL64"},
-    {"ATAN", "REAL32"}, {"ASIN", "REAL32"}, {"ACOS", "REAL32"}, {"EXP", "REAL32"}, {"ALOG", "REAL32"},
-    {"ALOG10", "REAL32"}, {"SINH", "REAL32"}, {"COSH", "REAL32"}, {"TANH", "REAL32"},
-    {"DASIN", "REAL64"}, {"DACOS", "REAL64"},
-}};
+using t800::Instr;
 
-// The REAL32 routines from ATAN on, by their bodies (the argument passed with ldl x first).
-using Real32Body = t800::Fp<float> (*)(t800::Workspace&, float);
-constexpr std::array<Real32Body, 9> kReal32Bodies = {
-    &ATAN_body, &ASIN_body, &ACOS_body, &EXP_body, &ALOG_body, &ALOG10_body, &SINH_body, &COSH_body, &TANH_body};
+// Passes a variable as occ21 passes a VAL parameter: a REAL32 or INT in a word, a REAL64 by
+// reference.
+template <class V>
+void pass(t800::Workspace& ws, const V& v) {
+  if constexpr (std::is_same_v<V, t800::Real64>) ws.op(Instr::ldlp, v.slot());
+  else ws.op(Instr::ldl, v.slot());
+}
 
 // A process that is never started: the costed code only charges cycles into it.
-template <class F, class Call>
-CallCost measure(const LibraryRoutine& routine, double arg, Call call) {
+struct Caller {
   sim::Kernel kernel;
-  t800::Processor cpu(kernel, "cpu", t800::Clock::mhz20());
+  t800::Processor cpu{kernel, "cpu", t800::Clock::mhz20()};
   occam::Process& p = cpu.create("call", occam::Priority::high);
-  t800::Workspace ws(p, t800::MemoryConfig{}, {});
-  const t800::Real<F> x(ws, static_cast<F>(arg));
-  const t800::Fp<F> r = call(ws, x);
-  return {routine, static_cast<double>(r.value()), p.pending()};
+  t800::Workspace ws{p, t800::MemoryConfig{}, {}};
+};
+
+template <class F>
+CallCost measured(const MathsRoutine& routine, const Caller& c, const t800::Fp<F>& r) {
+  return {&routine, static_cast<double>(r.value()), c.p.pending()};
 }
 
 }  // namespace
 
-std::span<const LibraryRoutine> costed_routines() { return kRoutines; }
-
-std::optional<CallCost> call_cost(std::string_view name, double arg) {
-  if (name == "SIN") return measure<float>(kRoutines[0], arg, [](t800::Workspace& ws, const Real32& x) { return SIN(ws, x); });
-  if (name == "COS") return measure<float>(kRoutines[1], arg, [](t800::Workspace& ws, const Real32& x) { return COS(ws, x); });
-  if (name == "DSIN") return measure<double>(kRoutines[2], arg, [](t800::Workspace& ws, const Real64& x) { return DSIN(ws, x); });
-  if (name == "DCOS") return measure<double>(kRoutines[3], arg, [](t800::Workspace& ws, const Real64& x) { return DCOS(ws, x); });
-  for (std::size_t i = 0; i < kReal32Bodies.size(); ++i) {
-    if (name != kRoutines[4 + i].name) continue;
-    const Real32Body body = kReal32Bodies[i];
-    return measure<float>(kRoutines[4 + i], arg, [body](t800::Workspace& ws, const Real32& x) {
-      ws.op(t800::Instr::ldl, x.slot());
-      return body(ws, x.value());
-    });
-  }
-  const auto by_reference = [](Fp<double> (*body)(t800::Workspace&, double)) {
-    return [body](t800::Workspace& ws, const Real64& x) {
-      ws.op(t800::Instr::ldlp, x.slot());
-      return body(ws, x.value());
-    };
+std::optional<CallCost> call_cost(std::string_view name, double x, double y) {
+  const MathsRoutine* found = find_maths_routine(name);
+  if (found == nullptr) return std::nullopt;
+  const MathsRoutine& routine = *found;
+  Caller c;
+  const auto one = [&]<class F>(t800::Fp<F> (*body)(t800::Workspace&, F)) {
+    const t800::Real<F> vx(c.ws, static_cast<F>(x));
+    pass(c.ws, vx);
+    return measured(routine, c, body(c.ws, vx.value()));
   };
-  if (name == "DASIN") return measure<double>(kRoutines[13], arg, by_reference(&DASIN_body));
-  if (name == "DACOS") return measure<double>(kRoutines[14], arg, by_reference(&DACOS_body));
-  return std::nullopt;
+  const auto pair = [&]<class F>(t800::Fp<F> (*body)(t800::Workspace&, F, F)) {
+    const t800::Real<F> vx(c.ws, static_cast<F>(x)), vy(c.ws, static_cast<F>(y));
+    pass(c.ws, vy);
+    pass(c.ws, vx);
+    return measured(routine, c, body(c.ws, vx.value(), vy.value()));
+  };
+  const auto with_int = [&]<class F>(t800::Fp<F> (*body)(t800::Workspace&, F, std::int32_t)) {
+    const t800::Real<F> vx(c.ws, static_cast<F>(x));
+    const t800::Int32 n(c.ws, static_cast<std::int32_t>(y));
+    pass(c.ws, n);
+    pass(c.ws, vx);
+    return measured(routine, c, body(c.ws, vx.value(), n.value()));
+  };
+  return std::visit(
+      [&](auto body) {
+        using Body = decltype(body);
+        if constexpr (std::is_same_v<Body, Real32Body> || std::is_same_v<Body, Real64Body>) return one(body);
+        else if constexpr (std::is_same_v<Body, Real32PairBody> || std::is_same_v<Body, Real64PairBody>) return pair(body);
+        else return with_int(body);
+      },
+      routine.body);
 }
 
 }  // namespace t800emu::kernels

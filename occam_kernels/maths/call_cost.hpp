@@ -3,28 +3,23 @@
 // `t800emu costs --call NAME --arg X` prints (docs/cost-model.md, "One call's cycles").
 #include <cstdint>
 #include <optional>
-#include <span>
 #include <string_view>
+
+#include "occam_kernels/maths/maths_routines.hpp"
 
 namespace t800emu::kernels {
 
-struct LibraryRoutine {
-  std::string_view name;       // the occam name: SIN, COS, DSIN, DCOS, ATAN, EXP, ...
-  std::string_view precision;  // REAL32 or REAL64
-};
-
-// Every routine the library layer costs (inmos_maths.cpp, inmos_maths_real64.cpp).
-std::span<const LibraryRoutine> costed_routines();
-
 struct CallCost {
-  LibraryRoutine routine;
+  const MathsRoutine* routine;
   double value;          // the library's result (a REAL32 result widened)
-  std::uint64_t cycles;  // from the caller's argument load to the result on the FPU stack
+  std::uint64_t cycles;  // from the caller's first argument load to the result on the FPU stack
 };
 
-// `name` called on a variable of its precision at slot 0 of a fresh caller's workspace, in
+// `name` called on variables of its precision, X at slot 0 of a fresh caller's workspace and a
+// second argument (Y, or ATAN2's and SCALEB's n, `y` converted to INT) in the slot after it, in
 // on-chip memory with the default error mode (the call as the case study's level 1 makes it).
-// A REAL32 routine takes `arg` rounded to REAL32. No value if `name` is not a costed routine.
-std::optional<CallCost> call_cost(std::string_view name, double arg);
+// A REAL32 routine takes its arguments rounded to REAL32; a one-argument routine ignores `y`.
+// No value if `name` is not a costed routine (maths_routines.hpp).
+std::optional<CallCost> call_cost(std::string_view name, double x, double y = 0);
 
 }  // namespace t800emu::kernels

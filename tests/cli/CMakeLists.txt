@@ -44,8 +44,9 @@ cli_test(costs_call_dsin 0 -o "^DSIN \\(0\\.85\\) REAL64: [0-9]+ cycles = [0-9.]
          ${T800EMU_BIN} costs --call DSIN --arg 0.85)
 cli_test(costs_call_json 0 -o "^\\{\"call\":\"COS\",\"arg\":-7\\.5,\"cycles\":[0-9]+,\"precision\":\"REAL32\"\\}$" --
          ${T800EMU_BIN} costs --call COS --arg -7.5 --format json)
-cli_test(costs_call_unknown 2 -e "^t800emu: error: --call 'DTAN' is not a costed library routine \\(expected SIN, COS, DSIN, DCOS, ATAN, ASIN, ACOS, EXP, ALOG, ALOG10, SINH, COSH, TANH, DASIN or DACOS\\)$" -n --
-         ${T800EMU_BIN} costs --call DTAN --arg 1)
+cli_test(costs_call_unknown 2 -e "^t800emu: error: --call 'FLOATING.UNPACK' is not a costed library routine \\(expected SIN, COS, ATAN, .*, DSIN, DCOS, .* or .+\\)$" -n --
+         ${T800EMU_BIN} costs --call FLOATING.UNPACK --arg 1)
+cli_test(costs_call_one_of_two 2 -e "^t800emu: error: --arg '1,2' is not a number$" -n -- ${T800EMU_BIN} costs --call SIN --arg 1,2)
 cli_test(costs_call_not_a_number 2 -e "^t800emu: error: --arg '0\\.8x' is not a number$" -n -- ${T800EMU_BIN} costs --call SIN --arg 0.8x)
 cli_test(costs_call_two_numbers 2 -e "^t800emu: error: --arg '1 2' is not a number$" -n -- ${T800EMU_BIN} costs --call SIN --arg "1 2")
 cli_test(costs_call_infinite 2 -e "^t800emu: error: --arg 'inf' is not a finite number$" -n -- ${T800EMU_BIN} costs --call DSIN --arg inf)

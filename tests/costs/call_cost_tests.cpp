@@ -287,17 +287,22 @@ TEST_CASE("DSIN's cost varies with the argument as its reduction does", "[maths]
   CHECK((big == kDcosWithoutSign + kSignEven64 || big == kDcosWithoutSign + kSignOdd64));
 }
 
-TEST_CASE("the costed routines are SIN, COS, DSIN, DCOS, the REAL32 ATAN to TANH, DASIN and DACOS, and nothing else", "[maths][costs][call]") {
+TEST_CASE("the costed routines are the REAL32 SIN to TANH, DSIN, DCOS, DASIN and DACOS, and nothing else", "[maths][costs][call]") {
   std::vector<std::string_view> names;
-  for (const auto& r : kernels::costed_routines()) names.push_back(r.name);
-  CHECK(names == std::vector<std::string_view>{"SIN", "COS", "DSIN", "DCOS", "ATAN", "ASIN", "ACOS", "EXP", "ALOG",
-                                               "ALOG10", "SINH", "COSH", "TANH", "DASIN", "DACOS"});
-  CHECK(kernels::call_cost("EXP", 1.0)->routine.precision == "REAL32");
+  for (const auto& r : kernels::maths_routines()) names.push_back(r.name);
+  CHECK(names == std::vector<std::string_view>{"SIN", "COS", "ATAN", "ASIN", "ACOS", "EXP", "ALOG", "ALOG10", "SINH",
+                                               "COSH", "TANH", "DSIN", "DCOS", "DASIN", "DACOS"});
+  CHECK(kernels::call_cost("EXP", 1.0)->routine->precision() == "REAL32");
   CHECK_FALSE(kernels::call_cost("TAN", 0.5).has_value());  // REAL32OP: not transliterated
-  CHECK(kernels::call_cost("DSIN", 0.5)->routine.precision == "REAL64");
-  CHECK(kernels::call_cost("SIN", 0.5)->routine.precision == "REAL32");
+  CHECK(kernels::call_cost("DSIN", 0.5)->routine->precision() == "REAL64");
+  CHECK(kernels::call_cost("SIN", 0.5)->routine->precision() == "REAL32");
   CHECK_FALSE(kernels::call_cost("DTAN", 0.5).has_value());
   CHECK_FALSE(kernels::call_cost("sin", 0.5).has_value());
+  for (const auto& r : kernels::maths_routines()) {
+    INFO(r.name);
+    CHECK(r.arity() == 1);
+    CHECK(r.real64() == (r.name.front() == 'D'));
+  }
 }
 
 // IEEE64QUOTREM computes its result word by word; it must be the IEEE remainder, and its

@@ -1,0 +1,46 @@
+#include "occam_kernels/maths/maths_routines.hpp"
+
+#include <array>
+
+#include "occam_kernels/maths/inmos_maths.hpp"
+
+namespace t800emu::kernels {
+
+namespace {
+
+// snglmath.lib, then dblmath.lib (KRoC modules/inmoslibs/libsrc/maths, V1.1 27/03/90).
+const std::array<MathsRoutine, 15> kRoutines = {{
+    {"SIN", "maths/sinfl.occ", &SIN_body},
+    {"COS", "maths/cosfl.occ", &COS_body},
+    {"ATAN", "maths/atanfl.occ", &ATAN_body},
+    {"ASIN", "maths/asinfl.occ", &ASIN_body},
+    {"ACOS", "maths/acosfl.occ", &ACOS_body},
+    {"EXP", "maths/expfl.occ", &EXP_body},
+    {"ALOG", "maths/alogfl.occ", &ALOG_body},
+    {"ALOG10", "maths/alogfl.occ", &ALOG10_body},
+    {"SINH", "maths/hyperfl.occ", &SINH_body},
+    {"COSH", "maths/hyperfl.occ", &COSH_body},
+    {"TANH", "maths/hyperfl.occ", &TANH_body},
+    {"DSIN", "maths/dsinfl.occ", &DSIN_body},
+    {"DCOS", "maths/dcosfl.occ", &DCOS_body},
+    {"DASIN", "maths/dasinfl.occ", &DASIN_body},
+    {"DACOS", "maths/dacosfl.occ", &DACOS_body},
+}};
+
+}  // namespace
+
+bool MathsRoutine::real64() const {
+  return std::holds_alternative<Real64Body>(body) || std::holds_alternative<Real64PairBody>(body) ||
+         std::holds_alternative<Real64IntBody>(body);
+}
+
+std::span<const MathsRoutine> maths_routines() { return kRoutines; }
+
+const MathsRoutine* find_maths_routine(std::string_view name) {
+  for (const MathsRoutine& r : kRoutines) {
+    if (r.name == name) return &r;
+  }
+  return nullptr;
+}
+
+}  // namespace t800emu::kernels

@@ -71,17 +71,17 @@ bad_sweep(grid_too_large "3:35: error: the grid of 'kp' has more than 100000 val
 add_test(NAME plan.sweep_is_a_folder COMMAND ${EXPECT_EXIT} 2 -e "plan: error: cannot open the sweep file: it is a folder$" -- ${BIN} plan ${HERE})
 
 # The progress line, on a terminal only (`script` gives the sweep one, util-linux); with standard
-# error a file, nothing.
+# error a file, nothing. Under the sanitizer a tenth of the periods (15000 take minutes there).
+if(T800EMU_SANITIZE)
+  set(progress_sweep progress_sanitize.toml)
+else()
+  set(progress_sweep progress.toml)
+endif()
 find_program(SCRIPT_COMMAND script)
 if(SCRIPT_COMMAND)
-  if(T800EMU_SANITIZE)
-    set(progress_sweep progress_sanitize.toml)
-  else()
-    set(progress_sweep progress.toml)
-  endif()
   add_test(NAME plan.progress_on_a_terminal
            COMMAND ${EXPECT_EXIT} 0 -o "t800emu: [0-9]+/40 cases \\([0-9]+%\\), [0-9]+ cases/s, [0-9]+ s left"
                    -- ${SCRIPT_COMMAND} -qec "${BIN} plan ${HERE}/${progress_sweep} --jobs 1 --top 1" /dev/null)
 endif()
 add_test(NAME plan.no_progress_off_a_terminal COMMAND sh -c "\"$0\" plan \"$1\" --jobs 1 --top 1 2>&1 >/dev/null | wc -c | grep -qx 0"
-                                                        ${BIN} ${HERE}/progress.toml)
+                                                        ${BIN} ${HERE}/${progress_sweep})

@@ -115,75 +115,68 @@ Fp<float> scaleb(Workspace& caller, Fp<float> y, const Int32& n_word, std::int32
   n_word.load();
   if (n_add != 0) caller.op(Instr::adc, n_add);
   caller.op(Instr::ldl, t);
-  Frame f(caller, "SCALEB");
-  Workspace& ws = f.ws;
-  Real32 x(ws);
-  Int32 m(ws), temp(ws), z_int(ws);
-  f.enter();
-  Real32 y_param(ws, y.value());
-  Int32 n(ws, n_word.value() + n_add);
+  return scaleb_body(caller, y.value(), n_word.value() + n_add);
+}
+
+Fp<float> scaleb_body(Workspace& caller, float y, std::int32_t n) {
+  // occ21-asm on rscaleb.occ (T8, HALT), instruction by instruction. Frame: m 0, X 1,
+  // constptr 2, Z.int 3, Iptr 4, Y 5, n 6, temp 7 (the call's saved C).
+  caller.op(Instr::call, kLibraryCallOffset);
+  Workspace ws(Workspace::SameProcess{}, caller);
+  const t800::CodeOnce once(ws, "SCALEB");
   constexpr std::int32_t kBias = 127, kMaxExp = 126, kMinExp = -126;
-  const t800::Const<float> kTwoToMaxExp{std::bit_cast<float>(0x7E800000u)};
-  const t800::Const<float> kTwoToMinExp{std::bit_cast<float>(0x00800000u)};
-  x = y_param;  // X := Y (ldl; stl)
-  n.load();     // m := n
-  m.store(n.value());
+  constexpr float kTwoToMaxExp = std::bit_cast<float>(0x7E800000u), kTwoToMinExp = std::bit_cast<float>(0x00800000u);
+  ws.op(Instr::ajw, -4);
+  ws.charge(t800::detail::kConstantAddress + Cost::of(Instr::stl, 2));  // constptr: ldc L0 - L2; ldpi; stl
+  ws.charge(Cost::of(Instr::ldl, 5) + Cost::of(Instr::stl, 1) +          // X := Y
+            Cost::of(Instr::ldl, 6) + Cost::of(Instr::stl, 0));          // m := n
+  float x = y;
+  std::int32_t m = n;
+  // X := X * K: ldlp X; fpldnlsn; (K's address); fpldnlmulsn; ldlp X; fpchkerr; fpstnlsn
+  const auto multiply = [&ws, &x](Cost address, float k) {
+    ws.charge(Cost::of(Instr::ldlp, 1) + Cost::of(Instr::fpldnlsn) + address + Cost::of(Instr::fpldnlmulsn));
+    ws.fpu_started(Instr::fpldnlmulsn);
+    ws.charge(Cost::of(Instr::ldlp, 1) + Cost::of(Instr::fpchkerr) + Cost::of(Instr::fpstnlsn));
+    x *= k;
+  };
   for (;;) {
-    // WHILE m <> 0: NOT (m = 0): ldl m; eqc 0; eqc 0; cj
-    m.load();
-    ws.op(Instr::eqc, 0);
-    ws.op(Instr::eqc, 0);
-    ws.cj(m.value() == 0);
-    if (m.value() == 0) break;
-    // IF m > maxexp: ldl m; ldc 126; gt
-    m.load();
-    ws.op(Instr::ldc, kMaxExp);
-    ws.op(Instr::gt);
-    const bool above = m.value() > kMaxExp;
-    ws.cj(!above);
-    if (above) {
-      x = x * kTwoToMaxExp;  // X := X * Two.to.the.maxexp
-      m.load();              // m := m - maxexp
-      ws.op(Instr::adc, -kMaxExp);
-      m.store(m.value() - kMaxExp);
-      ws.op(Instr::j);
+    // WHILE m <> 0: ldl m; cj
+    ws.op(Instr::ldl, 0);
+    ws.cj(m == 0);
+    if (m == 0) break;
+    // IF m > maxexp: ldl m; ldc 126; gt; cj
+    ws.charge(Cost::of(Instr::ldl, 0) + Cost::of(Instr::ldc, kMaxExp) + Cost::of(Instr::gt));
+    ws.cj(!(m > kMaxExp));
+    if (m > kMaxExp) {
+      multiply(Cost::of(Instr::ldl, 2) + Cost::of(Instr::ldnlp, 1), kTwoToMaxExp);
+      ws.charge(Cost::of(Instr::ldl, 0) + Cost::of(Instr::adc, -kMaxExp) + Cost::of(Instr::stl, 0));  // m := m - maxexp
+      m -= kMaxExp;
     } else {
-      // m < minexp: ldc -126; ldl m; gt
-      ws.op(Instr::ldc, kMinExp);
-      m.load();
-      ws.op(Instr::gt);
-      const bool below = m.value() < kMinExp;
-      ws.cj(!below);
-      if (below) {
-        x = x * kTwoToMinExp;
-        m.load();
-        ws.op(Instr::adc, -kMinExp);
-        m.store(m.value() - kMinExp);
-        ws.op(Instr::j);
+      // m < minexp: ldc -126; ldl m; gt; cj
+      ws.charge(Cost::of(Instr::ldc, kMinExp) + Cost::of(Instr::ldl, 0) + Cost::of(Instr::gt));
+      ws.cj(!(m < kMinExp));
+      if (m < kMinExp) {
+        multiply(Cost::of(Instr::ldl, 2), kTwoToMinExp);
+        ws.charge(Cost::of(Instr::ldl, 0) + Cost::of(Instr::adc, -kMinExp) + Cost::of(Instr::stl, 0));
+        m -= kMinExp;
       } else {
-        // temp, Z.int := SHIFTRIGHT ((m + Bias), 0, RealShift + 1): ldl m; adc 127; ldc 0;
-        // ldc 9; lshr; stl Z.int (A, the low word); stl temp
-        m.load();
-        ws.op(Instr::adc, kBias);
-        ws.op(Instr::ldc, 0);
-        ws.op(Instr::ldc, 9);
+        // temp, Z.int := SHIFTRIGHT ((m + Bias), 0, RealShift + 1): ldl m; adc 127; ldc 0; ldc 9;
+        // lshr; stl Z.int (A, the low word); stl temp. Then X := X * Z (ldlp Z.int), m := 0.
+        ws.charge(Cost::of(Instr::ldl, 0) + Cost::of(Instr::adc, kBias) + Cost::of(Instr::ldc, 0) + Cost::of(Instr::ldc, 9));
         ws.op_plus(Instr::lshr_base, t800::long_shift_extra(9));
-        const std::uint64_t wide = static_cast<std::uint64_t>(static_cast<std::uint32_t>(m.value() + kBias)) << 32;
-        z_int.store(static_cast<std::int32_t>(static_cast<std::uint32_t>(wide >> 9)));
-        temp.store(static_cast<std::int32_t>(static_cast<std::uint32_t>(wide >> 41)));
-        // REAL32 Z RETYPES Z.int: X := X * Z (ldlp Z; fpldnlmulsn)
-        load(x);
-        ws.op(Instr::ldlp, z_int.slot());
-        ws.op(Instr::fpldnlmulsn);
-        ws.fpu_started(Instr::fpldnlmulsn);
-        x = Fp<float>(ws, x.value() * std::bit_cast<float>(z_int.value()), 2);
-        ws.op(Instr::ldc, 0);  // m := 0
-        m.store(0);
+        ws.charge(Cost::of(Instr::stl, 3) + Cost::of(Instr::stl, 7));
+        const std::uint64_t wide = static_cast<std::uint64_t>(static_cast<std::uint32_t>(m + kBias)) << 32;
+        multiply(Cost::of(Instr::ldlp, 3), std::bit_cast<float>(static_cast<std::uint32_t>(wide >> 9)));
+        ws.charge(Cost::of(Instr::ldc, 0) + Cost::of(Instr::stl, 0));
+        m = 0;
       }
     }
+    ws.op(Instr::j);  // to the IF's end
     ws.op(Instr::j);  // back to the WHILE test
   }
-  return f.leave(x);  // RESULT X
+  // RESULT X: ldlp X; fpldnlsn; ajw 4; ret
+  ws.charge(Cost::of(Instr::ldlp, 1) + Cost::of(Instr::fpldnlsn) + Cost::of(Instr::ajw, 4) + Cost::of(Instr::ret));
+  return Fp<float>(caller, x, 1);
 }
 
 void floating_unpack(Workspace& caller, const Real32& arg, Int32& n_out, Real32& x_out) {

@@ -45,6 +45,10 @@ int compare_with_zero_case(t800::Workspace& ws, t800::Int32& order, const t800::
 // SCALEB (Y, n) (forall/rscaleb.occ V1.1, 32-bit): Y an expression on the FPU stack, n the INT
 // variable `n_word` plus `n_add` (EXP passes (INT N) + 1). The result is on the FPU stack.
 t800::Fp<float> scaleb(t800::Workspace& ws, t800::Fp<float> y, const t800::Int32& n_word, std::int32_t n_add);
+// The same once Y and n are passed (`ldl n; ldl Y`): SCALEB's code from the call on, as occ21-asm
+// prints it for rscaleb.occ (the WHILE test `ldl m; cj`, the constants through a constptr
+// local), every branch (n above 126 or below -126 loops).
+t800::Fp<float> scaleb_body(t800::Workspace& caller, float y, std::int32_t n);
 
 // n, X := FLOATING.UNPACK (Y) (forall/rfunpack.occ V1.3, 32-bit) for Y > 0 finite, Y a
 // REAL32 parameter of `ws`: stores n and X (X = Y / 2^n, in [1, 2)).

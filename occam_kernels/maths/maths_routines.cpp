@@ -2,14 +2,16 @@
 
 #include <array>
 
+#include "occam_kernels/maths/ieee_recommended.hpp"
 #include "occam_kernels/maths/inmos_maths.hpp"
+#include "occam_kernels/maths/inmos_real32_support.hpp"
 
 namespace t800emu::kernels {
 
 namespace {
 
 // snglmath.lib, then dblmath.lib (KRoC modules/inmoslibs/libsrc/maths, V1.1 27/03/90).
-const std::array<MathsRoutine, 15> kRoutines = {{
+const std::array<MathsRoutine, 22> kRoutines = {{
     {"SIN", "maths/sinfl.occ", &SIN_body},
     {"COS", "maths/cosfl.occ", &COS_body},
     {"ATAN", "maths/atanfl.occ", &ATAN_body},
@@ -21,10 +23,17 @@ const std::array<MathsRoutine, 15> kRoutines = {{
     {"SINH", "maths/hyperfl.occ", &SINH_body},
     {"COSH", "maths/hyperfl.occ", &COSH_body},
     {"TANH", "maths/hyperfl.occ", &TANH_body},
+    {"COPYSIGN", "forall/rcpysign.occ", &COPYSIGN_body},
+    {"LOGB", "forall/rlogb.occ", &LOGB_body},
+    {"NEXTAFTER", "forall/rnxtaftr.occ", &NEXTAFTER_body},
+    {"SCALEB", "forall/rscaleb.occ", &inmos_library::scaleb_body},
     {"DSIN", "maths/dsinfl.occ", &DSIN_body},
     {"DCOS", "maths/dcosfl.occ", &DCOS_body},
     {"DASIN", "maths/dasinfl.occ", &DASIN_body},
     {"DACOS", "maths/dacosfl.occ", &DACOS_body},
+    {"DCOPYSIGN", "forall/dcpysign.occ", &DCOPYSIGN_body},
+    {"DLOGB", "forall/dlogb.occ", &DLOGB_body},
+    {"DNEXTAFTER", "forall/dnxtaftr.occ", &DNEXTAFTER_body},
 }};
 
 }  // namespace

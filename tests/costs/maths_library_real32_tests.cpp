@@ -153,9 +153,12 @@ Path exp_kernel() {
   const Path pass = {{Instr::ldlp, 0}, {Instr::fpstnlsn, 0},                   // the REAL32 to a temporary
                      {Instr::ldl, 0}, {Instr::adc, 0},                         // ldl N; adc 1
                      {Instr::ldl, 0}};                                         // ldl temporary
-  const Path scaleb_loop_test = {{Instr::ldl, 0}, {Instr::eqc, 0}, {Instr::eqc, 0}};
+  // SCALEB as occ21-asm prints rscaleb.occ: WHILE m <> 0 is `ldl m; cj`, the constants' table
+  // address kept in a local (constptr), two `j` at the end of an IF branch inside the WHILE.
+  const Path scaleb_loop_test = {{Instr::ldl, 0}};
   const Path scaleb =
       kFarCall + kEnter +
+      Path{{Instr::ldc, 1}, {Instr::ldpi, 0}, {Instr::stl, 0}} +               // constptr := the table
       Path{{Instr::ldl, 0}, {Instr::stl, 0},                                   // X := Y
            {Instr::ldl, 0}, {Instr::stl, 0}} +                                 // m := n
       scaleb_loop_test + Path{{Instr::cj_not_taken, 0}} +                      // WHILE m <> 0
@@ -164,7 +167,7 @@ Path exp_kernel() {
            {Instr::ldl, 0}, {Instr::adc, 1}, {Instr::ldc, 0}, {Instr::ldc, 0},      // m + 127 (pfix 7); 0; 9
            {Instr::lshr_base, 0}, {Instr::stl, 0}, {Instr::stl, 0}} +               // lshr; Z.int; temp
       kLoadLocal + kMulLocal + kStore +                                        // X := X * Z
-      Path{{Instr::ldc, 0}, {Instr::stl, 0}, {Instr::j, 0}} +                  // m := 0; back
+      Path{{Instr::ldc, 0}, {Instr::stl, 0}, {Instr::j, 0}, {Instr::j, 0}} +   // m := 0; IF's end; back
       scaleb_loop_test + Path{{Instr::cj_taken, 0}} +                          // m = 0: out
       kLeave;
   return z + gpz + arg + pass + scaleb + kStore;                               // RWork := SCALEB (...)

@@ -275,8 +275,8 @@ TEST_CASE("Run-time error: LONGADD, LONGSUB, ASHIFTLEFT and FRACMUL overflow, LO
                 "t.occ:5:5: run-time error: shift count out of range");
 }
 
-TEST_CASE("COPYSIGN, LOGB, SCALEB and NEXTAFTER, library calls in occ21, are refused before the run, saying so") {
-  for (const std::string call : {"COPYSIGN (r, r)", "DLOGB (d)", "SCALEB (r, 2)", "DNEXTAFTER (d, d)"}) {
+TEST_CASE("DSCALEB, a library call in occ21, is refused before the run, saying so") {
+  for (const std::string call : {"DSCALEB (d, 2)"}) {
     const std::string name = call.substr(0, call.find(' '));
     const bool single = name[0] != 'D';
     t800emu::occam2::Compilation c = t800emu::occam2::compile_text(

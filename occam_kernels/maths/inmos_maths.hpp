@@ -52,6 +52,7 @@ Fp<float> TANH_body(Workspace& caller, float x);
 // them (ldl second; ldl first).
 Fp<float> TAN_body(Workspace& caller, float x);
 Fp<float> ATAN2_body(Workspace& caller, float u, float v);
+Fp<float> POWER_body(Workspace& caller, float base, float expn);
 // REAL64 routines of dblmath.lib (VAL REAL64 X by reference): inmos_maths_dasin_dacos.cpp
 // (dasinfl.occ, dacosfl.occ).
 Fp<double> DASIN_body(Workspace& caller, double x);

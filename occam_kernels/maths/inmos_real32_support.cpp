@@ -65,15 +65,18 @@ bool real32_predicate(Workspace& caller, const char* name, Instr op, float x_val
 
 }  // namespace
 
-int ieee_compare_with_zero(Workspace& caller, const Real32& arg) {
-  // IEEECOMPARE (X, Zero): Zero's bit pattern is 0 (ldc 0), then ldl X; call.
-  caller.op(Instr::ldc, 0);
+int ieee_compare_with_zero(Workspace& caller, const Real32& arg) { return ieee_compare(caller, arg, 0.0f); }
+
+int ieee_compare(Workspace& caller, const Real32& arg, float constant) {
+  // IEEECOMPARE (X, K): K's bit pattern (ldc k, as a REAL32 constant goes through the integer
+  // registers: Zero is ldc 0), then ldl X; call.
+  caller.op(Instr::ldc, std::bit_cast<std::int32_t>(constant));
   caller.op(Instr::ldl, arg.slot());
   Frame f(caller, "IEEECOMPARE");
   Workspace& ws = f.ws;
   Int32 result(ws);
   f.enter();
-  const Real32 x(ws, arg.value()), y(ws, 0.0f);
+  const Real32 x(ws, arg.value()), y(ws, constant);
   // IF ORDERED (X, Y): both pushed, fpordered
   ws.charge(x.operand().push + y.operand().push + Cost::of(Instr::fpordered));
   const bool ordered = !std::isnan(x.value());

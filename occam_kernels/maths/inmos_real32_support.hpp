@@ -33,6 +33,8 @@ void pass_word(t800::Workspace& caller, const t800::Fp<float>& x);
 // -1 less, 0 equal, 1 greater, 2 unordered. Calls REAL32GT and REAL32EQ, the T8 versions
 // (forall/r32gt.occ, r32eq.occ V1.3: ASM fpgt / fpeq).
 int ieee_compare_with_zero(t800::Workspace& ws, const t800::Real32& x);
+// IEEECOMPARE (X, K) of a REAL32 constant K (POWER's One and -One): K passed as its bit pattern.
+int ieee_compare(t800::Workspace& ws, const t800::Real32& x, float constant);
 
 // The opening of a routine whose X is not finite: IF ISNAN (X) -> result := X (the NaN passed
 // on), TRUE -> result := `infinite` (X an infinity). X a REAL32 parameter of `ws`.

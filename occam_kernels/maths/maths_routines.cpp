@@ -11,7 +11,7 @@ namespace t800emu::kernels {
 namespace {
 
 // snglmath.lib, then dblmath.lib (KRoC modules/inmoslibs/libsrc/maths, V1.1 27/03/90).
-const std::array<MathsRoutine, 24> kRoutines = {{
+const std::array<MathsRoutine, 25> kRoutines = {{
     {"SIN", "maths/sinfl.occ", &SIN_body},
     {"COS", "maths/cosfl.occ", &COS_body},
     {"ATAN", "maths/atanfl.occ", &ATAN_body},
@@ -25,6 +25,7 @@ const std::array<MathsRoutine, 24> kRoutines = {{
     {"TANH", "maths/hyperfl.occ", &TANH_body},
     {"TAN", "maths/tanfl.occ", &TAN_body},
     {"ATAN2", "maths/atanfl.occ", &ATAN2_body},
+    {"POWER", "maths/powfl.occ", &POWER_body},
     {"COPYSIGN", "forall/rcpysign.occ", &COPYSIGN_body},
     {"LOGB", "forall/rlogb.occ", &LOGB_body},
     {"NEXTAFTER", "forall/rnxtaftr.occ", &NEXTAFTER_body},

@@ -291,7 +291,7 @@ TEST_CASE("the costed routines are the maths library's and the IEEE recommended 
   std::vector<std::string_view> names;
   for (const auto& r : kernels::maths_routines()) names.push_back(r.name);
   CHECK(names == std::vector<std::string_view>{"SIN", "COS", "ATAN", "ASIN", "ACOS", "EXP", "ALOG", "ALOG10", "SINH",
-                                               "COSH", "TANH", "TAN", "ATAN2", "COPYSIGN", "LOGB", "NEXTAFTER", "SCALEB", "DSIN", "DCOS",
+                                               "COSH", "TANH", "TAN", "ATAN2", "POWER", "COPYSIGN", "LOGB", "NEXTAFTER", "SCALEB", "DSIN", "DCOS",
                                                "DASIN", "DACOS", "DCOPYSIGN", "DLOGB", "DNEXTAFTER"});
   CHECK(kernels::call_cost("EXP", 1.0)->routine->precision() == "REAL32");
   CHECK(kernels::call_cost("TAN", 0.5)->routine->precision() == "REAL32");

@@ -285,3 +285,120 @@ TEST_CASE("maths library: ATAN2 (5.0, 1.0) costs the hand-summed instruction seq
   CHECK(c.cycles == sum(path));
   CHECK(ulps(c.value, std::atan2(1.0, 5.0)) <= kUlpBound);
 }
+
+TEST_CASE("maths library: POWER matches std::pow within 4 ulp", "[maths][real32][power]") {
+  double worst = 0;
+  float wb = 0, we = 0;
+  for (float b : grid(0.01f, 10.0f, 120)) {
+    for (float e : grid(-20.0f, 20.0f, 80)) {
+      const double exact = std::pow(static_cast<double>(b), static_cast<double>(e));
+      if (exact > 3e38 || exact < 1e-37) continue;  // overflow, underflow and denormal results: below
+      const double u = ulps(call2(&kernels::POWER_body, b, e).value, exact);
+      if (u > worst) {
+        worst = u;
+        wb = b;
+        we = e;
+      }
+    }
+  }
+  INFO("worst " << worst << " ulp at Base.r = " << wb << ", Expn.r = " << we);
+  CHECK(worst <= kUlpBound);
+}
+
+TEST_CASE("maths library: POWER's special cases as powfl.occ defines them", "[maths][real32][power]") {
+  const auto p = [](float b, float e) { return call2(&kernels::POWER_body, b, e).value; };
+  // NaNs: REAL32OP (Base.r, Add, Expn.r) passes a NaN on, the larger fraction of two
+  CHECK(bits_equal(p(kNaN, 2.0f), 0x7FC00001u));
+  CHECK(bits_equal(p(2.0f, std::bit_cast<float>(0xFF800005u)), 0xFF800005u));
+  CHECK(bits_equal(p(std::bit_cast<float>(0x7F800002u), std::bit_cast<float>(0x7F800009u)), 0x7F800009u));
+  // Base.r < Zero: undefined.NaN, even for an integral exponent (C's pow (-2, 2) is 4)
+  CHECK(bits_equal(p(-2.0f, 2.0f), kUndefinedNaN));
+  CHECK(bits_equal(p(-kInf, 3.0f), kUndefinedNaN));
+  // Base.r = Zero: Expn.r <= 0 undefined.NaN; Expn.r = +Inf unstable.NaN; otherwise Base.r
+  CHECK(bits_equal(p(0.0f, 0.0f), kUndefinedNaN));
+  CHECK(bits_equal(p(0.0f, -3.0f), kUndefinedNaN));
+  CHECK(bits_equal(p(0.0f, kInf), kUnstableNaN));
+  CHECK(bits_equal(p(-0.0f, 2.5f), 0x80000000u));
+  // 0 < Base.r < 1 and Expn.r infinite; Base.r = 1
+  CHECK(p(0.5f, kInf) == 0.0f);
+  CHECK(p(0.5f, -kInf) == kInf);
+  CHECK(bits_equal(p(1.0f, kInf), kUnstableNaN));
+  CHECK(bits_equal(p(1.0f, -kInf), kUnstableNaN));
+  CHECK(p(1.0f, 123.0f) == 1.0f);
+  // Base.r = +Inf: Expn.r >= 1 RInf, Expn.r <= -1 Zero, between undefined.NaN (C: Inf, 0)
+  CHECK(p(kInf, 1.0f) == kInf);
+  CHECK(p(kInf, 7.0f) == kInf);
+  CHECK(p(kInf, -1.0f) == 0.0f);
+  CHECK(bits_equal(p(kInf, 0.5f), kUndefinedNaN));
+  CHECK(bits_equal(p(kInf, -0.5f), kUndefinedNaN));
+  // Expn.r = 1: Base.r exactly; 1 < Base.r and Expn.r infinite
+  CHECK(p(3.7f, 1.0f) == 3.7f);
+  CHECK(p(2.0f, kInf) == kInf);
+  CHECK(p(2.0f, -kInf) == 0.0f);
+  // Expn.r = 0 comes out exactly (powfl.occ:102); over- and underflow by MaxLog and MinLog
+  CHECK(p(3.0f, 0.0f) == 1.0f);
+  CHECK(p(10.0f, 39.0f) == kInf);     // ln = 89.8 > MaxLog
+  CHECK(p(10.0f, -46.0f) == 0.0f);    // ln = -105.9 < MinLog
+}
+
+TEST_CASE("maths library: POWER's denormal results and its largest finite ones, against std::pow", "[maths][real32][power]") {
+  // A denormal result: SCALEB multiplies by 2^-126 and then by 2^m, each product rounded, and
+  // the exp kernel's own error is scaled down to the denormal grid: measured within 1 unit of
+  // it (2^-149) for 2^e and 1.7^e there
+  double worst = 0;
+  for (float e : grid(-148.0f, -127.0f, 84)) {
+    const double got = call2(&kernels::POWER_body, 2.0f, e).value;
+    worst = std::max(worst, std::fabs(got - std::pow(2.0, static_cast<double>(e))) / 0x1p-149);
+  }
+  for (float e : grid(-182.0f, -165.0f, 68)) {  // 1.7^-164.6 = 2^-126
+    const double got = call2(&kernels::POWER_body, 1.7f, e).value;
+    worst = std::max(worst, std::fabs(got - std::pow(static_cast<double>(1.7f), static_cast<double>(e))) / 0x1p-149);
+  }
+  INFO("worst " << worst << " units of 2^-149");
+  CHECK(worst <= 1.0);
+  double big = 0;
+  for (float e : grid(120.0f, 127.9f, 80)) big = std::max(big, ulps(call2(&kernels::POWER_body, 2.0f, e).value, std::pow(2.0, static_cast<double>(e))));
+  INFO("worst " << big << " ulp for 2^e, e in [120, 127.9]");
+  CHECK(big <= kUlpBound);
+}
+
+// POWER (2.0, 1.0): the special cases tested in turn down to Expn.r = 1: Result := Base.r. POWER
+// frame (declaration order): Result 0, ExpnNotFinite 1, the four orders 2-5, XWork 6, RWork 8,
+// N1 10, Z 11, ZNum 13, W 15, RealN 17, N 19, XWork 20, Z 21, GPZ 22, the REAL64 temporary 23:
+// 25 words, ajw -26 (one nfix); Iptr 25, Base.r 26, Expn.r 27: one pfix on every access to a
+// parameter and on ajw 26.
+TEST_CASE("maths library: POWER (2.0, 1.0) costs the hand-summed instruction sequence of its path", "[maths][real32][power][costs]") {
+  // IEEECOMPARE (X, K), X a parameter (ldl: one pfix), K's bit pattern with `k_prefixes`:
+  // greater (REAL32GT and REAL32EQ false) or equal (REAL32EQ true)
+  const auto compare = [](int k_prefixes, bool equal) {
+    const Path predicate = Path{{Instr::ldl, 0}, {Instr::ldl, 0}} + kFarCall + kEnter + kLoadLocal + kLoadLocal;
+    const Path result_word = {{Instr::stl, 0}, {Instr::ldl, 0}, {Instr::ajw, 0}, {Instr::ret, 0}};
+    Path p = Path{{Instr::ldc, k_prefixes}, {Instr::ldl, 1}} + kFarCall + kEnter + kLoadLocal + kLoadLocal +
+             Path{{Instr::fpordered, 0}, {Instr::cj_not_taken, 0}} +
+             predicate + Path{{Instr::fpgt, 0}} + result_word + Path{{Instr::cj_taken, 0}} +
+             predicate + Path{{Instr::fpeq, 0}} + result_word;
+    p = p + (equal ? Path{{Instr::cj_not_taken, 0}, {Instr::ldc, 0}, {Instr::stl, 0}, {Instr::j, 0}, {Instr::j, 0}}
+                   : Path{{Instr::cj_taken, 0}, {Instr::ldc, 0}, {Instr::stl, 0}, {Instr::j, 0}});
+    return p + Path{{Instr::ldl, 0}, {Instr::ajw, 0}, {Instr::ret, 0}, {Instr::stl, 0}};  // RESULT; stl order
+  };
+  constexpr int kOnePrefixes = 7;  // ldc #3F800000: seven pfix
+  const Path test = {{Instr::ldl, 0}, {Instr::eqc, 0}, {Instr::cj_taken, 0}};  // ldl order; eqc k; cj (false)
+  const Path path =
+      Path{{Instr::ldl, 0}, {Instr::ldl, 0}} + kFarCall + kEnter +
+      Path{{Instr::ldlp, 1}, {Instr::fpldnlsn, 0}, {Instr::fpnotfinite, 0}, {Instr::stl, 0}} +  // ExpnNotFinite
+      compare(0, false) + compare(0, false) + compare(kOnePrefixes, false) + compare(kOnePrefixes, true) +
+      Path{{Instr::ldc, 0}, {Instr::ldl, 0}, {Instr::diff, 0}, {Instr::cj_not_taken, 0},         // a NaN
+           {Instr::ldl, 0}, {Instr::eqc, 0}, {Instr::cj_taken, 0},
+           {Instr::ldl, 0}, {Instr::eqc, 1}, {Instr::cj_taken, 0}} +                             // Base.r < Zero (eqc -1: nfix)
+      test +                                                                                      // Base.r = Zero
+      Path{{Instr::ldl, 0}, {Instr::cj_taken, 0}} +                                               // ExpnNotFinite AND ...
+      test +                                                                                      // Base.r = 1
+      Path{{Instr::ldlp, 1}, {Instr::fpldnlsn, 0}, {Instr::fpnotfinite, 0}, {Instr::cj_taken, 0}} +  // NOTFINITE (Base.r)
+      Path{{Instr::ldl, 0}, {Instr::eqc, 0}, {Instr::cj_not_taken, 0},                           // Expn.r = 1
+           {Instr::ldl, 1}, {Instr::stl, 0}, {Instr::j, 0}} +                                     // Result := Base.r
+      Path{{Instr::ldlp, 0}, {Instr::fpldnlsn, 0}, {Instr::ajw, 1}, {Instr::ret, 0}};             // RESULT; ajw 26
+  const Call c = call2(&kernels::POWER_body, 2.0f, 1.0f);
+  INFO("hand-summed: " << sum(path) << " cycles");
+  CHECK(c.cycles == sum(path));
+  CHECK(c.value == 2.0f);
+}

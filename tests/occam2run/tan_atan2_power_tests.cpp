@@ -48,3 +48,16 @@ TEST_CASE("ATAN2 takes U and V, passed last first, in all four quadrants") {
           c.printed, library("ATAN2", c.uv, c.vv) + store);
   }
 }
+
+TEST_CASE("POWER takes Base.r and Expn.r, passed last first") {
+  // REAL32 b, e, y: slots 0, 1, 2
+  const std::int64_t store = cyc(Instr::ldlp, 2) + cyc(Instr::fpstnlsn) + cyc(Instr::fpchkerr);
+  // 2^10 = 1024; 10^0.5 = 3.1622776602; 2^1 = 2 (Expn.r = 1: Base.r)
+  check({"", "REAL32 b, e, y:\n", "b, e := 2.0(REAL32), 10.0(REAL32)\n", "y := POWER (b, e)\n", print("INT ROUND y")}, "1024 ",
+        library("POWER", 2.0, 10.0) + store);
+  check({"", "REAL32 b, e, y:\n", "b, e := 10.0(REAL32), 0.5(REAL32)\n", "y := POWER (b, e)\n",
+         print("INT ROUND (y * 1000000.0(REAL32))")},
+        "3162278 ", library("POWER", 10.0, 0.5) + store);
+  check({"", "REAL32 b, e, y:\n", "b, e := 2.0(REAL32), 1.0(REAL32)\n", "y := POWER (b, e)\n", print("INT ROUND y")}, "2 ",
+        library("POWER", 2.0, 1.0) + store);
+}

@@ -231,11 +231,11 @@ class Ieee32Op {
         mint();
         seq(ws_, {Instr::ldl, Instr::or_, Instr::stl});
       }
-      j();
+      j();  // j L11
       Carry = 1;
       Xfrac |= kSign;
       Yfrac |= kSign;
-      j();  // L11
+      j();  // L11: j L9
       return;
     }
     // (Xexp \/ Xfrac) = 0: X is zero

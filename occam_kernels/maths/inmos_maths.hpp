@@ -50,6 +50,15 @@ Fp<float> TANH_body(Workspace& caller, float x);
 // (dasinfl.occ, dacosfl.occ).
 Fp<double> DASIN_body(Workspace& caller, double x);
 Fp<double> DACOS_body(Workspace& caller, double x);
+// inmos_maths_dexp_dlog.cpp (dexpfl.occ, dalogfl.occ) and inmos_maths_dhyperbolic.cpp
+// (dhyperfl.occ): the REAL64 routines that call DSCALEB, DFLOATING.UNPACK and DIEEECOMPARE
+// (inmos_real64_support.hpp).
+Fp<double> DEXP_body(Workspace& caller, double x);
+Fp<double> DALOG_body(Workspace& caller, double x);
+Fp<double> DALOG10_body(Workspace& caller, double x);
+Fp<double> DSINH_body(Workspace& caller, double x);
+Fp<double> DCOSH_body(Workspace& caller, double x);
+Fp<double> DTANH_body(Workspace& caller, double x);
 
 // COS and SIN in a kernel's own precision: the REAL32 library's, or DCOS and DSIN for REAL64.
 template <class F, class X>

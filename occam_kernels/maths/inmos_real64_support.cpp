@@ -57,6 +57,14 @@ Fp<double> multiply_by_2(Fp<double> x) {
   return Fp<double>(x.workspace(), x.value() * 2, x.depth());
 }
 
+void assign_by_reference(Workspace& ws, Real64& target, const Real64& x) {
+  for (int w = 0; w < 2; ++w) {
+    load_word(ws, x.slot(), w);
+    ws.op(Instr::stl, target.slot() + w);
+  }
+  target.preset(x.value());
+}
+
 // ---- DSCALEB -----------------------------------------------------------------------------------
 
 Fp<double> dscaleb(Workspace& caller, Fp<double> y, const Int32& n_word, std::int32_t n_add) {
@@ -100,13 +108,7 @@ Fp<double> dscaleb_body(Workspace& caller, double y_value, std::int32_t n_value)
       throw t800::RunTimeError("REAL arithmetic overflow");
     }
   };
-  // dscaleb.occ:54 X := Y, word by word through the reference: ldl Y; ldnl 0; stl X; ldl Y;
-  // ldnl 1; stl X + 1
-  for (int w = 0; w < 2; ++w) {
-    load_word(ws, y.slot(), w);
-    ws.op(Instr::stl, x.slot() + w);
-  }
-  x.preset(y_value);
+  assign_by_reference(ws, x, y);  // dscaleb.occ:54 X := Y
   n.load();  // :55 m := n
   m.store(n.value());
   for (;;) {

@@ -18,6 +18,10 @@ namespace t800emu::kernels::inmos_library {
 // DMULBY2 (x): fpumulby2. (DDIVBY2 is t800::divide_by_2.)
 t800::Fp<double> multiply_by_2(t800::Fp<double> x);
 
+// target := X, X a VAL REAL64 parameter (by reference): its two words through the address, as
+// occ21 copies a REAL64 (`ldl X; ldnl 0; stl t; ldl X; ldnl 1; stl t + 1`), not through the FPU.
+void assign_by_reference(t800::Workspace& ws, t800::Real64& target, const t800::Real64& x);
+
 // ---- DSCALEB (forall/dscaleb.occ, "T8 compiler library, V1.1 21/02/89") --------------------
 // REAL64 FUNCTION DSCALEB (VAL REAL64 Y, VAL INT n): Y * 2^n, by multiplications by 2^1022 or
 // 2^-1022 while n is out of the normal exponents' range, then one by 2^m built in the

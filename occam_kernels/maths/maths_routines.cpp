@@ -9,7 +9,7 @@ namespace t800emu::kernels {
 namespace {
 
 // snglmath.lib, then dblmath.lib (KRoC modules/inmoslibs/libsrc/maths, V1.1 27/03/90).
-const std::array<MathsRoutine, 15> kRoutines = {{
+const std::array<MathsRoutine, 21> kRoutines = {{
     {"SIN", "maths/sinfl.occ", &SIN_body},
     {"COS", "maths/cosfl.occ", &COS_body},
     {"ATAN", "maths/atanfl.occ", &ATAN_body},
@@ -25,6 +25,12 @@ const std::array<MathsRoutine, 15> kRoutines = {{
     {"DCOS", "maths/dcosfl.occ", &DCOS_body},
     {"DASIN", "maths/dasinfl.occ", &DASIN_body},
     {"DACOS", "maths/dacosfl.occ", &DACOS_body},
+    {"DEXP", "maths/dexpfl.occ", &DEXP_body},
+    {"DALOG", "maths/dalogfl.occ", &DALOG_body},
+    {"DALOG10", "maths/dalogfl.occ", &DALOG10_body},
+    {"DSINH", "maths/dhyperfl.occ", &DSINH_body},
+    {"DCOSH", "maths/dhyperfl.occ", &DCOSH_body},
+    {"DTANH", "maths/dhyperfl.occ", &DTANH_body},
 }};
 
 }  // namespace

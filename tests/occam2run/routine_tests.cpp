@@ -1,5 +1,5 @@
 // PROC and FUNCTION calls and the maths library's routines (SIN, COS, DSIN, ATAN, EXP, ALOG, ...,
-// DASIN, DACOS) run from occam source: values
+// DASIN, DACOS, DEXP ... DTANH) run from occam source: values
 // worked out by hand (the sines from their known values), cycles summed from docs/cost-model.md
 // "occam 2 programs" (PROC and FUNCTION calls) and, for the library, kernels::call_cost (the
 // library's own cycles from the argument's load to the result on the FPU stack) plus the
@@ -115,6 +115,26 @@ TEST_CASE("DASIN and DACOS of a REAL64 variable pass its address like DSIN") {
         library("DASIN", 0.3) + store);
   check({"", "REAL64 x, y:\n", "x := 0.3(REAL64)\n", "y := DACOS (x)\n", print("INT ROUND (y * 1000000.0(REAL64))")}, "1266104 ",
         library("DACOS", 0.3) + store);
+}
+
+TEST_CASE("DEXP, DALOG, DALOG10, DSINH, DCOSH and DTANH of a REAL64 variable pass its address like DSIN") {
+  struct Case {
+    const char* name;
+    const char* arg;
+    double x;
+    const char* printed;
+  };
+  const std::int64_t store = cyc(Instr::ldlp, 2) + cyc(Instr::fpstnldb) + cyc(Instr::fpchkerr);
+  // e = 2.7182818285, ln 2 = 0.6931471806, log10 2 = 0.3010299957, sinh 0.5 = 0.5210953055,
+  // cosh 0.5 = 1.1276259652, tanh 0.5 = 0.4621171573; e^-3 = 0.0497870684, sinh 3 = 10.0178749274
+  for (const Case& c : {Case{"DEXP", "1.0", 1.0, "2718282 "}, Case{"DALOG", "2.0", 2.0, "693147 "},
+                        Case{"DALOG10", "2.0", 2.0, "301030 "}, Case{"DSINH", "0.5", 0.5, "521095 "},
+                        Case{"DCOSH", "0.5", 0.5, "1127626 "}, Case{"DTANH", "0.5", 0.5, "462117 "},
+                        Case{"DEXP", "-3.0", -3.0, "49787 "}, Case{"DSINH", "3.0", 3.0, "10017875 "}}) {
+    check({"", "REAL64 x, y:\n", std::string("x := ") + c.arg + "(REAL64)\n", std::string("y := ") + c.name + " (x)\n",
+           print("INT ROUND (y * 1000000.0(REAL64))")},
+          c.printed, library(c.name, c.x) + store);
+  }
 }
 
 // A VAL of a constant at the top level is a constant in the code (docs/cost-model.md "occam 2

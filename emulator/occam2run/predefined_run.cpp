@@ -4,8 +4,6 @@
 
 #include "occam_kernels/maths/maths_routines.hpp"
 
-#include "emulator/occam2run/intrinsics.hpp"
-
 namespace t800emu::occam2run {
 
 namespace {
@@ -26,11 +24,6 @@ bool is_costed_predefined(std::string_view name) {
     if (n == name) return true;
   }
   return false;
-}
-
-std::string refusal_reason(std::string_view name) {
-  if (is_library_call(name)) return " (occ21 calls its library routine, not inline code)";
-  return "";
 }
 
 std::string costed_predefined_list() {

@@ -16,9 +16,4 @@ bool is_costed_predefined(std::string_view name);
 // (occam_kernels/maths/maths_routines.hpp), then the FPU's and the inline ones.
 std::string costed_predefined_list();
 
-// Why a routine that is not costed is refused, beyond "not costed yet": " (occ21 calls its
-// library routine, not inline code)" for COPYSIGN, LOGB, SCALEB, NEXTAFTER and their D twins.
-std::string refusal_reason(std::string_view name);
-
-
 }  // namespace t800emu::occam2run

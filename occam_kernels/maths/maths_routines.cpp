@@ -5,13 +5,14 @@
 #include "occam_kernels/maths/ieee_recommended.hpp"
 #include "occam_kernels/maths/inmos_maths.hpp"
 #include "occam_kernels/maths/inmos_real32_support.hpp"
+#include "occam_kernels/maths/inmos_real64_support.hpp"
 
 namespace t800emu::kernels {
 
 namespace {
 
 // snglmath.lib, then dblmath.lib (KRoC modules/inmoslibs/libsrc/maths, V1.1 27/03/90).
-const std::array<MathsRoutine, 22> kRoutines = {{
+const std::array<MathsRoutine, 29> kRoutines = {{
     {"SIN", "maths/sinfl.occ", &SIN_body},
     {"COS", "maths/cosfl.occ", &COS_body},
     {"ATAN", "maths/atanfl.occ", &ATAN_body},
@@ -34,6 +35,13 @@ const std::array<MathsRoutine, 22> kRoutines = {{
     {"DCOPYSIGN", "forall/dcpysign.occ", &DCOPYSIGN_body},
     {"DLOGB", "forall/dlogb.occ", &DLOGB_body},
     {"DNEXTAFTER", "forall/dnxtaftr.occ", &DNEXTAFTER_body},
+    {"DEXP", "maths/dexpfl.occ", &DEXP_body},
+    {"DALOG", "maths/dalogfl.occ", &DALOG_body},
+    {"DALOG10", "maths/dalogfl.occ", &DALOG10_body},
+    {"DSINH", "maths/dhyperfl.occ", &DSINH_body},
+    {"DCOSH", "maths/dhyperfl.occ", &DCOSH_body},
+    {"DTANH", "maths/dhyperfl.occ", &DTANH_body},
+    {"DSCALEB", "forall/dscaleb.occ", &inmos_library::dscaleb_body},
 }};
 
 }  // namespace

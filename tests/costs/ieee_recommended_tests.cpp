@@ -164,15 +164,21 @@ TEST_CASE("NEXTAFTER and DNEXTAFTER step as IEEE nextafter, but for the library'
   CHECK(bits(value(&kernels::DNEXTAFTER_body, y, z)) == 0x3FF0'0000'7FFF'FFFEu);  // down, where IEEE goes up
 }
 
-TEST_CASE("SCALEB is ldexp, looping by 2^126 for large n", "[maths][ieee]") {
+TEST_CASE("SCALEB is ldexp, looping by 2^126 for large n, and stops on an overflow", "[maths][ieee]") {
   std::mt19937 g(4);
   for (int i = 0; i < 20000; ++i) {
     const float y = random32(g);
     const std::int32_t n = static_cast<std::int32_t>(g() % 601) - 300;
     INFO(std::hex << bits(y) << std::dec << " " << n);
+    const float exact = std::ldexp(y, n);
+    if (std::isfinite(y) && !std::isfinite(exact)) {
+      // the FPU's overflow, raised by the fpchkerr after the store (HALT mode)
+      CHECK_THROWS_WITH(value(&kernels::inmos_library::scaleb_body, y, n), "REAL arithmetic overflow");
+      continue;
+    }
     const float x = value(&kernels::inmos_library::scaleb_body, y, n);
     if (std::isnan(y)) CHECK(std::isnan(x));
-    else CHECK(bits(x) == bits(std::ldexp(y, n)));
+    else CHECK(bits(x) == bits(exact));
   }
 }
 

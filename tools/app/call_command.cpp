@@ -4,10 +4,12 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 #include <vector>
 
+#include "emulator/t800/run_time_error.hpp"
 #include "occam_kernels/maths/call_cost.hpp"
 #include "tools/app/number_text.hpp"
 
@@ -66,9 +68,16 @@ bool call_cost_text(const CallRequest& request, bool json, std::string& text, st
     error = fmt::format("--arg '{}': {}'s second argument is an INT", texts[1], routine->name);
     return false;
   }
-  const auto c = kernels::call_cost(*request.call, args[0], args[1]);
-  if (!c) throw std::logic_error("call_cost refused a listed routine");
   const std::string shown = texts.size() == 1 ? fmt::format("{}", args[0]) : fmt::format("{}, {}", args[0], args[1]);
+  std::optional<kernels::CallCost> c;
+  try {
+    c = kernels::call_cost(*request.call, args[0], args[1]);
+  } catch (const t800::RunTimeError& e) {
+    // the library's own stop (SCALEB's overflow, DFLOATING.UNPACK of zero): no cycles to give
+    error = fmt::format("{} ({}) stops the T800: {}", routine->name, shown, e.what());
+    return false;
+  }
+  if (!c) throw std::logic_error("call_cost refused a listed routine");
   // One call's cycles: `DSIN (0.85) REAL64: 1234 cycles = 61.700 us at 20 MHz, result 0.75128...`.
   if (json) {
     nlohmann::ordered_json j;

@@ -4,7 +4,6 @@
 #include <string>
 #include <utility>
 
-#include <boost/container/small_vector.hpp>
 
 #include <fmt/format.h>
 
@@ -402,7 +401,9 @@ sim::Task par(Ctx& cx, Activation& a, const Process& p) {
 
 // A guard of the ALT, with the values of the replicators around it (a replicated ALT's, and
 // those of the replicated ALTs nested in it) to set when it is chosen.
-using AltIndices = boost::container::small_vector<std::pair<Cell*, std::int32_t>, 2>;
+// (a std::vector: boost's small_vector copy trips GCC 12's -Wstringop-overread here, a false positive;
+// an empty vector, the common case, copies without allocating)
+using AltIndices = std::vector<std::pair<Cell*, std::int32_t>>;
 struct AltOption {
   const Alternative* alt;
   AltIndices indices;

@@ -28,10 +28,6 @@ constexpr std::array<std::string_view, 28> kInline = {
     "SHIFTLEFT",   "NORMALISE",  "ASHIFTRIGHT", "ASHIFTLEFT", "ROTATERIGHT", "ROTATELEFT", "FRACMUL",
     "MULBY2",      "DMULBY2",    "DIVBY2",      "DDIVBY2",   "FPINT",      "DFPINT",     "ISNAN",
     "DISNAN",      "NOTFINITE",  "DNOTFINITE",  "ORDERED",   "DORDERED",   "MINUSX",     "DMINUSX"};
-// occ21-asm on COPYSIGN (a, b), LOGB (a), SCALEB (a, n), NEXTAFTER (a, b) (and the D twins):
-// "cannot open file forall.lib", a call of the library's routine, not inline code.
-constexpr std::array<std::string_view, 8> kLibrary = {"COPYSIGN", "DCOPYSIGN", "LOGB", "DLOGB",
-                                                      "SCALEB",   "DSCALEB",   "NEXTAFTER", "DNEXTAFTER"};
 
 template <std::size_t N>
 bool among(const std::array<std::string_view, N>& names, std::string_view n) {
@@ -276,8 +272,6 @@ t800::Operand<F> minusx(Ctx& cx, Activation& a, const Expr& x) {
 }  // namespace
 
 bool is_intrinsic(std::string_view name) { return among(kInline, name); }
-bool is_library_call(std::string_view name) { return among(kLibrary, name); }
-
 Word intrinsic_word(Ctx& cx, Activation& a, const Expr& call) {
   const std::string& n = call.decl->name;
   const std::vector<Word> w = word_args(cx, a, call);

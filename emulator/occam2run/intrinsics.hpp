@@ -13,10 +13,6 @@ namespace t800emu::occam2run {
 
 // True for the routines this file runs.
 bool is_intrinsic(std::string_view name);
-// The predefined routines occ21 does not expand inline but calls in its library (COPYSIGN,
-// LOGB, SCALEB, NEXTAFTER and their D twins): true for those, which stay refused.
-bool is_library_call(std::string_view name);
-
 // A single INT result (LONGADD, LONGSUB, the shifts and rotations of one word, FRACMUL): its
 // code is the Word's load, charged by the user; a run-time error is the Word's error.
 t800::Word intrinsic_word(Ctx& cx, Activation& a, const occam2::Expr& call);

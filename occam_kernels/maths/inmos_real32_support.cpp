@@ -135,12 +135,15 @@ Fp<float> scaleb_body(Workspace& caller, float y, std::int32_t n) {
             Cost::of(Instr::ldl, 6) + Cost::of(Instr::stl, 0));          // m := n
   float x = y;
   std::int32_t m = n;
-  // X := X * K: ldlp X; fpldnlsn; (K's address); fpldnlmulsn; ldlp X; fpchkerr; fpstnlsn
+  // X := X * K: ldlp X; fpldnlsn; (K's address); fpldnlmulsn; ldlp X; fpchkerr; fpstnlsn. The
+  // FPU's overflow of a finite X is the error fpchkerr raises (HALT mode), as for DSCALEB.
   const auto multiply = [&ws, &x](Cost address, float k) {
     ws.charge(Cost::of(Instr::ldlp, 1) + Cost::of(Instr::fpldnlsn) + address + Cost::of(Instr::fpldnlmulsn));
     ws.fpu_started(Instr::fpldnlmulsn);
     ws.charge(Cost::of(Instr::ldlp, 1) + Cost::of(Instr::fpchkerr) + Cost::of(Instr::fpstnlsn));
+    const float before = x;
     x *= k;
+    if (ws.error_checks() && std::isfinite(before) && !std::isfinite(x)) throw t800::RunTimeError("REAL arithmetic overflow");
   };
   for (;;) {
     // WHILE m <> 0: ldl m; cj

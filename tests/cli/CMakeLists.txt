@@ -46,6 +46,11 @@ cli_test(costs_call_json 0 -o "^\\{\"call\":\"COS\",\"arg\":-7\\.5,\"cycles\":[0
          ${T800EMU_BIN} costs --call COS --arg -7.5 --format json)
 cli_test(costs_call_unknown 2 -e "^t800emu: error: --call 'FLOATING.UNPACK' is not a costed library routine \\(expected SIN, COS, ATAN, .*, DSIN, DCOS, .* or .+\\)$" -n --
          ${T800EMU_BIN} costs --call FLOATING.UNPACK --arg 1)
+cli_test(costs_call_stops 2 -e "^t800emu: error: SCALEB \\(1\\.5, 300\\) stops the T800: .*REAL arithmetic overflow$" -n --
+         ${T800EMU_BIN} costs --call SCALEB --arg 1.5,300)
+cli_test(costs_call_two 0 -o "^\\{\"call\":\"NEXTAFTER\",\"arg\":.1\\.0,2\\.0.,\"cycles\":[0-9]+,\"precision\":\"REAL32\"\\}$" --
+         ${T800EMU_BIN} costs --call NEXTAFTER --arg 1,2 --format json)
+cli_test(costs_call_needs_two 2 -e "^t800emu: error: --call SCALEB takes two arguments: --arg X,N$" -n -- ${T800EMU_BIN} costs --call SCALEB --arg 1)
 cli_test(costs_call_one_of_two 2 -e "^t800emu: error: --arg '1,2' is not a number$" -n -- ${T800EMU_BIN} costs --call SIN --arg 1,2)
 cli_test(costs_call_not_a_number 2 -e "^t800emu: error: --arg '0\\.8x' is not a number$" -n -- ${T800EMU_BIN} costs --call SIN --arg 0.8x)
 cli_test(costs_call_two_numbers 2 -e "^t800emu: error: --arg '1 2' is not a number$" -n -- ${T800EMU_BIN} costs --call SIN --arg "1 2")

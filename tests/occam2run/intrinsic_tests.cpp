@@ -275,15 +275,3 @@ TEST_CASE("Run-time error: LONGADD, LONGSUB, ASHIFTLEFT and FRACMUL overflow, LO
                 "t.occ:5:5: run-time error: shift count out of range");
 }
 
-TEST_CASE("DSCALEB, a library call in occ21, is refused before the run, saying so") {
-  for (const std::string call : {"DSCALEB (d, 2)"}) {
-    const std::string name = call.substr(0, call.find(' '));
-    const bool single = name[0] != 'D';
-    t800emu::occam2::Compilation c = t800emu::occam2::compile_text(
-        "t.occ", std::string(kMain) + "  REAL32 r:\n  REAL64 d:\n  SEQ\n    r, d := 1.0(REAL32), 1.0(REAL64)\n    " +
-                     (single ? "r" : "d") + " := " + call + "\n:\n");
-    INFO(call);
-    CHECK_THROWS_WITH(t800emu::occam2run::Interpreter{c},
-                      Catch::Contains(name + " is not costed yet (occ21 calls its library routine, not inline code)"));
-  }
-}

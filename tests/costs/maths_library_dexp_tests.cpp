@@ -300,3 +300,48 @@ TEST_CASE("maths library: DSINH (0.5), DCOSH beyond XMax and DTANH (0.3) cost th
   CHECK(ulps(t.value, std::tanh(0.3)) <= kUlpBound);
   CHECK(t.cycles == sum(dtanh));
 }
+
+// DEXP's general case and dhyperfl.occ's Dexp run the same lines (DARGUMENT.REDUCE's two
+// IEEE64QUOTREMs, the rational form, DSCALEB: call_cost_tests.cpp sums the reduction's branches
+// for DSIN). What each routine adds around them is summed by hand here: after taking it away,
+// all four leave the same kernel.
+TEST_CASE("maths library: DEXP, DSINH, DCOSH and DTANH at 1.5 cost their own code, hand-summed, plus one shared kernel", "[maths][real64][dexp][dhyperbolic][costs]") {
+  const double x = 1.5;
+  // DEXP: both guards false; RWork := the kernel's DSCALEB (...); j
+  const Path dexp = kEnter + kFinite + kLoadX + kLoadConst + Path{{Instr::fpgt, 0}, {Instr::cj_taken, 0}} +
+                    kLoadX + Path{{Instr::ldc, 0}, {Instr::fpentry, 0}, {Instr::fpuabs, 0}} + kLoadConst +
+                    Path{{Instr::fpgt, 0}, {Instr::cj_taken, 0}} + kStore + Path{{Instr::j, 0}} + kLeave;
+  // Dexp (XWork) from a routine of the same file: ldlp XWork; call (one pfix); ajw -11; the
+  // kernel; RWork := ...; RESULT; then EX := Dexp (...)
+  const Path dexp_call = Path{{Instr::ldlp, 0}, {Instr::call, 1}, {Instr::ajw, 1}} + kStore + kLeave + kStore;
+  const Path dcosh = kEnter + kFinite + kAbsStore + kLocalAboveConstFalse + kLocalAboveConstFalse + dexp_call +
+                     kLoadConst + kLoadLocal + Path{{Instr::fpdivdb, 0}} + kAddLocal +               // EX + (DOne/EX)
+                     Path{{Instr::ldc, 1}, {Instr::fpentry, 0}, {Instr::fpudivby2, 0}} + kStore +  // DDIVBY2
+                     Path{{Instr::j, 0}} + kLeave;
+  const Path dsinh = kEnter + kFinite + kAbsStore + kLocalAboveConstFalse + kLocalAboveConstFalse +
+                     kLoadConst + kLoadLocal + Path{{Instr::fpgt, 0}, {Instr::eqc, 0}, {Instr::cj_not_taken, 0}} +  // >= DOne
+                     dexp_call + Path{{Instr::fpldzerodb, 0}} + kLoadX + Path{{Instr::fpgt, 0}, {Instr::cj_taken, 0}} +  // X < 0
+                     kLoadConst + kLoadLocal + Path{{Instr::fpdivdb, 0}} + kLoadLocal + Path{{Instr::fpsub, 0}} +  // EX - (DOne/EX)
+                     Path{{Instr::ldc, 1}, {Instr::fpentry, 0}, {Instr::fpudivby2, 0}} + kStore +
+                     Path{{Instr::j, 0}, {Instr::j, 0}} + kLeave;
+  // DTANH: above ln 3 / 2, X > 0; Dexp (DMULBY2 (XWork)) through occ21's two temporaries;
+  // DOne + ...; DTwo; fprev; fpdiv; DOne; fprev; fpsub
+  const Path dtanh = kEnter + kFinite + kAbsStore + kLocalAboveConstFalse + kLoadLocal + kLoadConst +
+                     Path{{Instr::fpgt, 0}, {Instr::cj_not_taken, 0}} + kLoadX +
+                     Path{{Instr::fpldzerodb, 0}, {Instr::fpgt, 0}, {Instr::cj_not_taken, 0}} + kLoadLocal +
+                     Path{{Instr::ldc, 1}, {Instr::fpentry, 0}, {Instr::fpumulby2, 0}} + kStore +
+                     Path{{Instr::ldl, 0}, {Instr::stl, 0}, {Instr::ldl, 0}, {Instr::stl, 0}} +
+                     Path{{Instr::ldlp, 0}, {Instr::call, 1}, {Instr::ajw, 1}} + kStore + kLeave +  // Dexp, its result on the stack
+                     kAddConst + kLoadConst + Path{{Instr::fprev, 0}, {Instr::fpdivdb, 0}} + kLoadConst +
+                     Path{{Instr::fprev, 0}, {Instr::fpsub, 0}} + kStore + Path{{Instr::j, 0}, {Instr::j, 0}} + kLeave;
+  const Call e = call(&kernels::DEXP_body, x), s = call(&kernels::DSINH_body, x), c = call(&kernels::DCOSH_body, x),
+             t = call(&kernels::DTANH_body, x);
+  CHECK(ulps(e.value, std::exp(x)) <= kUlpBound);
+  const std::uint64_t kernel = e.cycles - sum(dexp);
+  INFO("the kernel at 1.5: " << kernel << " cycles");
+  CHECK(s.cycles - sum(dsinh) == kernel);
+  CHECK(c.cycles - sum(dcosh) == kernel);
+  // DTANH's Dexp sees 2X = 3.0: its kernel is DEXP (3.0)'s
+  CHECK(t.cycles - sum(dtanh) == call(&kernels::DEXP_body, 2 * x).cycles - sum(dexp));
+  CHECK(kernel > 1000);  // two IEEE64QUOTREMs (each more than 380, call_cost_tests.cpp) and the rest
+}

@@ -1,4 +1,4 @@
-// IEEE64QUOTREM and RealIDiv, transliterated: each occam line charges the instructions occ21
+// IEEE64QUOTREM, transliterated (RealIDiv, which it calls, is real_idiv.cpp): each occam line charges the instructions occ21
 // emits for it (docs/cost-model.md, the kernel SDK's rules S1-S14, C1-C5, F1-F2: an IF's tests in
 // order, `cj` taken past a branch whose test fails, `j` after the branch that runs), and the
 // branch taken is the one the operands' words take. Slots are all below 16 (no pfix); the
@@ -7,11 +7,12 @@
 
 #include <bit>
 #include <cstdint>
-#include <initializer_list>
 #include <stdexcept>
 
 #include "emulator/t800/cost_table.hpp"
 #include "occam_kernels/maths/inmos_maths_frame.hpp"
+#include "occam_kernels/maths/integer_words.hpp"
+#include "occam_kernels/maths/real_idiv.hpp"
 
 namespace t800emu::kernels::inmos_library {
 
@@ -19,39 +20,12 @@ namespace {
 
 using t800::Instr;
 using t800::Workspace;
-using Word = std::uint32_t;
 
-// realvals.inc: SignBit, DRealShift, DRealExpSh, DRealExp.
-constexpr Word kSign = 0x8000'0000u;
+// realvals.inc: DRealShift, DRealExpSh, DRealExp (SignBit: integer_words.hpp).
 constexpr Word kDRealShift = 11;
 constexpr Word kDRealExpSh = 20;
 constexpr Word kDRealExp = 0x7FF;
 constexpr Word kBitsPerWord = 32;
-
-void seq(Workspace& ws, std::initializer_list<Instr> instrs) {
-  for (Instr i : instrs) ws.op(i);
-}
-
-// The two results of an occam double-length intrinsic, in the order of its assignment's left side.
-struct Two {
-  Word first, second;
-};
-constexpr std::uint64_t join(Word hi, Word lo) { return std::uint64_t{hi} << 32 | lo; }
-constexpr Two split(std::uint64_t v) { return {static_cast<Word>(v >> 32), static_cast<Word>(v)}; }
-// hi, lo := SHIFTLEFT (hi, lo, n) / SHIFTRIGHT (hi, lo, n)
-constexpr Two shift_left(Word hi, Word lo, Word n) { return n >= 64 ? Two{0, 0} : split(join(hi, lo) << n); }
-constexpr Two shift_right(Word hi, Word lo, Word n) { return n >= 64 ? Two{0, 0} : split(join(hi, lo) >> n); }
-// borrow, diff := LONGDIFF (x, y, borrow) / carry, sum := LONGSUM (x, y, carry)
-constexpr Two long_diff(Word x, Word y, Word borrow) {
-  const std::uint64_t d = std::uint64_t{x} - y - (borrow & 1);
-  return {static_cast<Word>((d >> 32) & 1), static_cast<Word>(d)};
-}
-constexpr Two long_sum(Word x, Word y, Word carry) {
-  const std::uint64_t s = std::uint64_t{x} + y + (carry & 1);
-  return {static_cast<Word>(s >> 32), static_cast<Word>(s)};
-}
-// hi, lo := LONGPROD (a, b, c): a * b + c
-constexpr Two long_prod(Word a, Word b, Word c) { return split(std::uint64_t{a} * b + c); }
 
 // The stl of an intrinsic's two results.
 void two_results(Workspace& ws) { seq(ws, {Instr::stl, Instr::stl}); }
@@ -75,94 +49,6 @@ Word normalise(Workspace& ws, Word& hi, Word& lo) {
   hi = n.first;
   lo = n.second;
   return places;
-}
-
-struct Division {
-  Word quot, rem_hi, rem_lo;
-};
-
-// Guard, Xfrac[hi], Xfrac[lo] := RealIDiv (Guard, Xfrac[hi], Xfrac[lo], Yfrac): one 32-bit
-// quotient digit of the 96-by-64-bit division, from an estimate by LONGDIV on the top words,
-// corrected by adding the divisor back while the remainder is negative (ridiv.occ:40-81).
-Division real_idiv(Workspace& ws, Word hi, Word lo, Word guard, Two y) {
-  // The caller: ldlp Yfrac; stl 0 (the fourth parameter); ldl Xfrac[lo]; ldl Xfrac[hi]; ldl Guard.
-  seq(ws, {Instr::ldlp, Instr::stl, Instr::ldl, Instr::ldl, Instr::ldl});
-  ws.op(Instr::call, kLibraryCallOffset);
-  const t800::CodeOnce once(ws, "RealIDiv");
-  ws.op(Instr::ajw, -8);  // Quot, Rem.Hi, Rem.Lo, Carry, Borrow, W[3]
-  Division d{};
-  // IF Yfrac[hi] = Hi
-  seq(ws, {Instr::ldl, Instr::ldnl, Instr::ldl, Instr::diff, Instr::eqc});
-  const bool top = y.first == hi;
-  ws.cj(!top);
-  if (top) {
-    ws.op(Instr::ldc, -1);  // Quot := (~0)
-    seq(ws, {Instr::stl, Instr::j});
-    d.quot = ~Word{0};
-  } else {
-    // TRUE: Quot, Carry := LONGDIV (Hi, Lo, Yfrac[hi])
-    seq(ws, {Instr::ldl, Instr::ldl, Instr::ldl, Instr::ldnl, Instr::ldiv, Instr::stl, Instr::stl, Instr::j});
-    if (hi > y.first) throw std::logic_error("RealIDiv: LONGDIV would overflow (Hi > Yfrac[hi])");
-    d.quot = static_cast<Word>(join(hi, lo) / y.first);
-  }
-  // IF Quot <> 0
-  ws.op(Instr::ldl);
-  ws.cj(d.quot == 0);
-  if (d.quot != 0) {
-    // W[1], W[0] := LONGPROD (Quot, Yfrac[lo], 0); W[2], W[1] := LONGPROD (Quot, Yfrac[hi], W[1])
-    ws.op(Instr::ldc, 0);
-    seq(ws, {Instr::ldl, Instr::ldnl, Instr::ldl, Instr::lmul, Instr::stl, Instr::stl});
-    seq(ws, {Instr::ldl, Instr::ldl, Instr::ldnl, Instr::ldl, Instr::lmul, Instr::stl, Instr::stl});
-    const Two w10 = long_prod(d.quot, y.second, 0);
-    const Two w21 = long_prod(d.quot, y.first, w10.first);
-    // Carry, Rem.Lo := LONGDIFF (Guard, W[0], 0); Carry, Rem.Hi := LONGDIFF (Lo, W[1], Carry);
-    // Carry, Borrow := LONGDIFF (Hi, W[2], Carry)
-    ws.op(Instr::ldc, 0);
-    seq(ws, {Instr::ldl, Instr::ldl, Instr::ldiff, Instr::stl, Instr::stl});
-    seq(ws, {Instr::ldl, Instr::ldl, Instr::ldl, Instr::ldiff, Instr::stl, Instr::stl});
-    seq(ws, {Instr::ldl, Instr::ldl, Instr::ldl, Instr::ldiff, Instr::stl, Instr::stl});
-    Two c = long_diff(guard, w10.second, 0);
-    d.rem_lo = c.second;
-    c = long_diff(lo, w21.second, c.first);
-    d.rem_hi = c.second;
-    c = long_diff(hi, w21.first, c.first);
-    Word borrow = c.second;
-    // WHILE (Borrow /\ (MOSTNEG INT)) <> 0 -- too big, add back
-    for (;;) {
-      seq(ws, {Instr::ldl, Instr::mint, Instr::and_});
-      const bool again = (borrow & kSign) != 0;
-      ws.cj(!again);
-      if (!again) break;
-      // Quot := Quot MINUS 1; three LONGSUMs; j back to the test
-      ws.op(Instr::ldl);
-      ws.op(Instr::ldc, 1);
-      seq(ws, {Instr::diff, Instr::stl});
-      ws.op(Instr::ldc, 0);
-      seq(ws, {Instr::ldl, Instr::ldnl, Instr::ldl, Instr::lsum, Instr::stl, Instr::stl});
-      seq(ws, {Instr::ldl, Instr::ldl, Instr::ldnl, Instr::ldl, Instr::lsum, Instr::stl, Instr::stl});
-      seq(ws, {Instr::ldl});
-      ws.op(Instr::ldc, 0);
-      seq(ws, {Instr::ldl, Instr::lsum, Instr::stl, Instr::stl, Instr::j});
-      d.quot -= 1;
-      c = long_sum(d.rem_lo, y.second, 0);
-      d.rem_lo = c.second;
-      c = long_sum(d.rem_hi, y.first, c.first);
-      d.rem_hi = c.second;
-      borrow = long_sum(borrow, 0, c.first).second;
-    }
-    ws.op(Instr::j);
-  } else {
-    // TRUE: Rem.Hi := Lo; Rem.Lo := Guard
-    seq(ws, {Instr::ldl, Instr::stl, Instr::ldl, Instr::stl, Instr::j});
-    d.rem_hi = lo;
-    d.rem_lo = guard;
-  }
-  // RESULT Quot, Rem.Hi, Rem.Lo (in A, B, C); the caller stores them
-  seq(ws, {Instr::ldl, Instr::ldl, Instr::ldl});
-  ws.op(Instr::ajw, 8);
-  ws.op(Instr::ret);
-  seq(ws, {Instr::stl, Instr::stl, Instr::stl});
-  return d;
 }
 
 // `a <> DRealExp` before a cj: ldc #7FF; ldl a; diff (C3).

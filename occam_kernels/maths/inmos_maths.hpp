@@ -50,6 +50,9 @@ Fp<float> TANH_body(Workspace& caller, float x);
 // (dasinfl.occ, dacosfl.occ).
 Fp<double> DASIN_body(Workspace& caller, double x);
 Fp<double> DACOS_body(Workspace& caller, double x);
+// REAL64 routines whose division is REAL64OP (real64_op.hpp, the compiler library's integer
+// arithmetic on a T800): inmos_maths_dtan.cpp (dtanfl.occ).
+Fp<double> DTAN_body(Workspace& caller, double x);
 
 // COS and SIN in a kernel's own precision: the REAL32 library's, or DCOS and DSIN for REAL64.
 template <class F, class X>

@@ -11,7 +11,7 @@ namespace t800emu::kernels {
 namespace {
 
 // snglmath.lib, then dblmath.lib (KRoC modules/inmoslibs/libsrc/maths, V1.1 27/03/90).
-const std::array<MathsRoutine, 22> kRoutines = {{
+const std::array<MathsRoutine, 23> kRoutines = {{
     {"SIN", "maths/sinfl.occ", &SIN_body},
     {"COS", "maths/cosfl.occ", &COS_body},
     {"ATAN", "maths/atanfl.occ", &ATAN_body},
@@ -31,6 +31,7 @@ const std::array<MathsRoutine, 22> kRoutines = {{
     {"DCOS", "maths/dcosfl.occ", &DCOS_body},
     {"DASIN", "maths/dasinfl.occ", &DASIN_body},
     {"DACOS", "maths/dacosfl.occ", &DACOS_body},
+    {"DTAN", "maths/dtanfl.occ", &DTAN_body},
     {"DCOPYSIGN", "forall/dcpysign.occ", &DCOPYSIGN_body},
     {"DLOGB", "forall/dlogb.occ", &DLOGB_body},
     {"DNEXTAFTER", "forall/dnxtaftr.occ", &DNEXTAFTER_body},

@@ -292,12 +292,12 @@ TEST_CASE("the costed routines are the maths library's and the IEEE recommended 
   for (const auto& r : kernels::maths_routines()) names.push_back(r.name);
   CHECK(names == std::vector<std::string_view>{"SIN", "COS", "ATAN", "ASIN", "ACOS", "EXP", "ALOG", "ALOG10", "SINH",
                                                "COSH", "TANH", "COPYSIGN", "LOGB", "NEXTAFTER", "SCALEB", "DSIN", "DCOS",
-                                               "DASIN", "DACOS", "DCOPYSIGN", "DLOGB", "DNEXTAFTER"});
+                                               "DASIN", "DACOS", "DTAN", "DCOPYSIGN", "DLOGB", "DNEXTAFTER"});
   CHECK(kernels::call_cost("EXP", 1.0)->routine->precision() == "REAL32");
   CHECK_FALSE(kernels::call_cost("TAN", 0.5).has_value());  // REAL32OP: not transliterated
   CHECK(kernels::call_cost("DSIN", 0.5)->routine->precision() == "REAL64");
   CHECK(kernels::call_cost("SIN", 0.5)->routine->precision() == "REAL32");
-  CHECK_FALSE(kernels::call_cost("DTAN", 0.5).has_value());
+  CHECK(kernels::call_cost("DTAN", 0.5)->routine->precision() == "REAL64");
   CHECK_FALSE(kernels::call_cost("sin", 0.5).has_value());
   for (const auto& r : kernels::maths_routines()) {
     INFO(r.name);

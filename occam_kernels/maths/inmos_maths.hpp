@@ -51,8 +51,11 @@ Fp<float> TANH_body(Workspace& caller, float x);
 Fp<double> DASIN_body(Workspace& caller, double x);
 Fp<double> DACOS_body(Workspace& caller, double x);
 // REAL64 routines whose division is REAL64OP (real64_op.hpp, the compiler library's integer
-// arithmetic on a T800): inmos_maths_dtan.cpp (dtanfl.occ).
+// arithmetic on a T800): inmos_maths_dtan.cpp (dtanfl.occ), inmos_maths_datan.cpp (datanfl.occ:
+// DATAN's own divisions are fpdivdb; DATAN2 (U, V), whose V / U is REAL64OP, passed `ldlp V; ldlp U`).
 Fp<double> DTAN_body(Workspace& caller, double x);
+Fp<double> DATAN_body(Workspace& caller, double x);
+Fp<double> DATAN2_body(Workspace& caller, double u, double v);
 
 // COS and SIN in a kernel's own precision: the REAL32 library's, or DCOS and DSIN for REAL64.
 template <class F, class X>

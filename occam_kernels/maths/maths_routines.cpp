@@ -11,7 +11,7 @@ namespace t800emu::kernels {
 namespace {
 
 // snglmath.lib, then dblmath.lib (KRoC modules/inmoslibs/libsrc/maths, V1.1 27/03/90).
-const std::array<MathsRoutine, 23> kRoutines = {{
+const std::array<MathsRoutine, 25> kRoutines = {{
     {"SIN", "maths/sinfl.occ", &SIN_body},
     {"COS", "maths/cosfl.occ", &COS_body},
     {"ATAN", "maths/atanfl.occ", &ATAN_body},
@@ -32,6 +32,8 @@ const std::array<MathsRoutine, 23> kRoutines = {{
     {"DASIN", "maths/dasinfl.occ", &DASIN_body},
     {"DACOS", "maths/dacosfl.occ", &DACOS_body},
     {"DTAN", "maths/dtanfl.occ", &DTAN_body},
+    {"DATAN", "maths/datanfl.occ", &DATAN_body},
+    {"DATAN2", "maths/datanfl.occ", &DATAN2_body},
     {"DCOPYSIGN", "forall/dcpysign.occ", &DCOPYSIGN_body},
     {"DLOGB", "forall/dlogb.occ", &DLOGB_body},
     {"DNEXTAFTER", "forall/dnxtaftr.occ", &DNEXTAFTER_body},

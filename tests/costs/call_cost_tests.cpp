@@ -292,7 +292,7 @@ TEST_CASE("the costed routines are the maths library's and the IEEE recommended 
   for (const auto& r : kernels::maths_routines()) names.push_back(r.name);
   CHECK(names == std::vector<std::string_view>{"SIN", "COS", "ATAN", "ASIN", "ACOS", "EXP", "ALOG", "ALOG10", "SINH",
                                                "COSH", "TANH", "COPYSIGN", "LOGB", "NEXTAFTER", "SCALEB", "DSIN", "DCOS",
-                                               "DASIN", "DACOS", "DTAN", "DCOPYSIGN", "DLOGB", "DNEXTAFTER"});
+                                               "DASIN", "DACOS", "DTAN", "DATAN", "DATAN2", "DCOPYSIGN", "DLOGB", "DNEXTAFTER"});
   CHECK(kernels::call_cost("EXP", 1.0)->routine->precision() == "REAL32");
   CHECK_FALSE(kernels::call_cost("TAN", 0.5).has_value());  // REAL32OP: not transliterated
   CHECK(kernels::call_cost("DSIN", 0.5)->routine->precision() == "REAL64");
@@ -301,7 +301,8 @@ TEST_CASE("the costed routines are the maths library's and the IEEE recommended 
   CHECK_FALSE(kernels::call_cost("sin", 0.5).has_value());
   for (const auto& r : kernels::maths_routines()) {
     INFO(r.name);
-    const bool two = r.name.ends_with("COPYSIGN") || r.name.ends_with("NEXTAFTER") || r.name.ends_with("SCALEB");
+    const bool two = r.name.ends_with("COPYSIGN") || r.name.ends_with("NEXTAFTER") || r.name.ends_with("SCALEB") ||
+                     r.name == "DATAN2";
     CHECK(r.arity() == (two ? 2 : 1));
     CHECK(r.integer_second() == r.name.ends_with("SCALEB"));
     CHECK(r.real64() == (r.name.front() == 'D'));

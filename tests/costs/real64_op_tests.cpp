@@ -149,7 +149,7 @@ Path operator+(Path a, const Path& b) {
 
 }  // namespace
 
-TEST_CASE("REAL64OP: Add, Sub, Mul, Div are the host's IEEE double results bit for bit", "[maths][real64op]") {
+TEST_CASE("maths library: REAL64OP: Add, Sub, Mul, Div are the host's IEEE double results bit for bit", "[maths][real64op]") {
   std::mt19937_64 rng(20261218);
   std::vector<std::pair<std::uint64_t, std::uint64_t>> pairs;
   for (int i = 0; i < 3000; ++i) pairs.emplace_back(rng(), rng());
@@ -189,7 +189,7 @@ TEST_CASE("REAL64OP: Add, Sub, Mul, Div are the host's IEEE double results bit f
   CHECK(checked > 60000);
 }
 
-TEST_CASE("REAL64OP: NaNs and infinities as r64op.occ defines them", "[maths][real64op]") {
+TEST_CASE("maths library: REAL64OP: NaNs and infinities as r64op.occ defines them", "[maths][real64op]") {
   const double inf = std::numeric_limits<double>::infinity();
   const auto bits = [](double x, Real64Op op, double y) { return run(x, op, y).bits; };
   CHECK(bits(inf, Real64Op::sub, inf) == kAddSubInfInfNaN);
@@ -265,7 +265,7 @@ Path pack_round_bit_clear() {
 }
 }  // namespace
 
-TEST_CASE("REAL64OP: 1.5 + 0.25 and 1.0 / 2.0 cost the hand-summed sequences of their paths", "[maths][real64op][costs]") {
+TEST_CASE("maths library: REAL64OP: 1.5 + 0.25 and 1.0 / 2.0 cost the hand-summed sequences of their paths", "[maths][real64op][costs]") {
   // 1.5 + 0.25: Places = 1023 - 1021 = 2, shift Y by 2 (the short branch), same signs, no carry.
   const Path add = entry_and_unpack(false) + Path{
       {Instr::cj_not_taken},                                                                       // Op < Mul

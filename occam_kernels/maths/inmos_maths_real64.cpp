@@ -8,7 +8,6 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <initializer_list>
 
 #include "occam_kernels/maths/dargument_reduce.hpp"
 #include "occam_kernels/maths/inmos_maths.hpp"
@@ -20,7 +19,6 @@ using t800::Const;
 using t800::Instr;
 using t800::Int32;
 using inmos_library::Frame;
-using inmos_library::kLibraryCallOffset;
 
 namespace {
 
@@ -40,10 +38,6 @@ const Const<double> kR[8] = {
     Const<double>{1.6058936490371589114E-10}, Const<double>{-2.5052106798274584544E-8},
     Const<double>{2.7557319210152756119E-6},  Const<double>{-1.9841269841201840457E-4},
     Const<double>{8.3333333333331650314E-3},  Const<double>{-1.6666666666666665052E-1}};
-
-void seq(Workspace& ws, std::initializer_list<Instr> instrs) {
-  for (Instr i : instrs) ws.op(i);
-}
 
 // The Cody & Waite polynomial and the clamp, common to DSIN and DCOS.
 void primary_range(Workspace& ws, Real64& rwork, Real64& xwork, Real64& g) {

@@ -49,6 +49,9 @@ bool dargument_reduce(Workspace& ws, Real64& xwork, Int32& n, Int32& ok, double 
   ws.op(Instr::call, kLibraryCallOffset);
   const t800::CodeOnce once(ws, "DARGUMENT.REDUCE");
   ws.op(Instr::ajw, -8);
+  // Its locals live in its own workspace (slots from 0), not in the caller's frame, whose size
+  // would otherwise push the caller's later temporaries past slot 15 (DTAN's).
+  Workspace frame(Workspace::SameProcess{}, ws);
   for (int i = 0; i < 2; ++i) {  // exp1, frac := SHIFTLEFT (0, (Y.int[hi] << 1), DRealShift)
     ws.op(Instr::ldc, 0);
     seq(ws, {Instr::ldl, Instr::ldnl, Instr::dup, Instr::bsub});  // Y.int[hi] << 1: dup; bsub (S9)
@@ -71,10 +74,10 @@ bool dargument_reduce(Workspace& ws, Real64& xwork, Int32& n, Int32& ok, double 
   bool b = false;
   if (accurate) {
     // X := X - ((REAL64 ROUND N) * Z.err)  (#IF DEFINED(TARGET.HAS.FPU), dargred.occ:308-309)
-    Int32 quotient(ws, first.quotient);
-    Real64 z_err = Real64::by_reference(ws, z_err_value);
-    Real64 rem(ws, first.result);
-    rem = rem - (t800::round_from_int32<double>(ws, quotient) * z_err);
+    Int32 quotient(frame, first.quotient);
+    Real64 z_err = Real64::by_reference(frame, z_err_value);
+    Real64 rem(frame, first.result);
+    rem = rem - (t800::round_from_int32<double>(frame, quotient) * z_err);
     // bprimed, Nprimed, X := IEEE64QUOTREM (X, Z): ldlp X; ldl Z; ldlp X; the call; stl; stl
     seq(ws, {Instr::ldlp, Instr::ldl, Instr::ldlp});
     const QuotRem second = ieee64_quotrem(ws, rem.value(), z);
@@ -89,7 +92,7 @@ bool dargument_reduce(Workspace& ws, Real64& xwork, Int32& n, Int32& ok, double 
   } else {
     // TRUE: b := FALSE; IF DNOTFINITE (Z.err) ... TRUE SKIP (Z.err is finite)
     seq(ws, {Instr::ldc, Instr::stl});
-    Real64 z_err = Real64::by_reference(ws, z_err_value);
+    Real64 z_err = Real64::by_reference(frame, z_err_value);
     ws.cj(!t800::not_finite(z_err));
     ws.op(Instr::j);
   }

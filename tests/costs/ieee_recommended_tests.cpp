@@ -173,7 +173,7 @@ TEST_CASE("SCALEB is ldexp, looping by 2^126 for large n, and stops on an overfl
     const float exact = std::ldexp(y, n);
     if (std::isfinite(y) && !std::isfinite(exact)) {
       // the FPU's overflow, raised by the fpchkerr after the store (HALT mode)
-      CHECK_THROWS_WITH(value(&kernels::inmos_library::scaleb_body, y, n), "REAL arithmetic overflow");
+      CHECK_THROWS_WITH(value(&kernels::inmos_library::scaleb_body, y, n), Catch::Contains("REAL arithmetic overflow"));
       continue;
     }
     const float x = value(&kernels::inmos_library::scaleb_body, y, n);

@@ -4,7 +4,7 @@ add_library(t800emu_kernels STATIC
   controllers/controller_2dof.cpp controllers/operations.cpp controllers/paper_2dof.cpp
   controllers/newton_euler.cpp controllers/computed_torque.cpp controllers/inverse_dynamics_eval.cpp controllers/adaptive.cpp controllers/planar_closed_form.cpp
   maths/inmos_maths.cpp maths/inmos_maths_real64.cpp maths/ieee64_quotrem.cpp maths/call_cost.cpp maths/maths_routines.cpp maths/ieee_recommended.cpp
-  maths/real_idiv.cpp maths/real64_op.cpp maths/inmos_maths_dtan.cpp maths/inmos_maths_datan.cpp
+  maths/real_idiv.cpp maths/real64_op.cpp maths/inmos_maths_dtan.cpp maths/inmos_maths_datan.cpp maths/inmos_maths_dpower.cpp
   maths/inmos_real32_support.cpp maths/inmos_maths_atan.cpp maths/inmos_maths_asin_acos.cpp maths/inmos_maths_exp_log.cpp maths/inmos_maths_hyperbolic.cpp maths/inmos_maths_dasin_dacos.cpp
   maths/ieee32_op.cpp maths/inmos_maths_tan.cpp maths/inmos_maths_power.cpp
   maths/inmos_real64_support.cpp maths/dargument_reduce.cpp

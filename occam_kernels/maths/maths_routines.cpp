@@ -4,6 +4,7 @@
 
 #include "occam_kernels/maths/ieee_recommended.hpp"
 #include "occam_kernels/maths/inmos_maths.hpp"
+#include "occam_kernels/maths/inmos_maths_dpower.hpp"
 #include "occam_kernels/maths/inmos_real32_support.hpp"
 #include "occam_kernels/maths/inmos_real64_support.hpp"
 
@@ -12,7 +13,7 @@ namespace t800emu::kernels {
 namespace {
 
 // snglmath.lib, then dblmath.lib (KRoC modules/inmoslibs/libsrc/maths, V1.1 27/03/90).
-const std::array<MathsRoutine, 35> kRoutines = {{
+const std::array<MathsRoutine, 36> kRoutines = {{
     {"SIN", "maths/sinfl.occ", &SIN_body},
     {"COS", "maths/cosfl.occ", &COS_body},
     {"ATAN", "maths/atanfl.occ", &ATAN_body},
@@ -48,6 +49,7 @@ const std::array<MathsRoutine, 35> kRoutines = {{
     {"DCOSH", "maths/dhyperfl.occ", &DCOSH_body},
     {"DTANH", "maths/dhyperfl.occ", &DTANH_body},
     {"DSCALEB", "forall/dscaleb.occ", &inmos_library::dscaleb_body},
+    {"DPOWER", "maths/dpowfl.occ", &DPOWER_body},
 }};
 
 }  // namespace

@@ -293,7 +293,8 @@ TEST_CASE("the costed routines are the maths library's and the IEEE recommended 
   CHECK(names == std::vector<std::string_view>{"SIN", "COS", "ATAN", "ASIN", "ACOS", "EXP", "ALOG", "ALOG10", "SINH",
                                                "COSH", "TANH", "TAN", "ATAN2", "POWER", "COPYSIGN", "LOGB", "NEXTAFTER", "SCALEB",
                                                "DSIN", "DCOS", "DASIN", "DACOS", "DTAN", "DATAN", "DATAN2", "DCOPYSIGN", "DLOGB",
-                                               "DNEXTAFTER", "DEXP", "DALOG", "DALOG10", "DSINH", "DCOSH", "DTANH", "DSCALEB"});
+                                               "DNEXTAFTER", "DEXP", "DALOG", "DALOG10", "DSINH", "DCOSH", "DTANH", "DSCALEB",
+                                               "DPOWER"});
   CHECK(kernels::call_cost("EXP", 1.0)->routine->precision() == "REAL32");
   CHECK(kernels::call_cost("TAN", 0.5)->routine->precision() == "REAL32");
   CHECK(kernels::call_cost("DSIN", 0.5)->routine->precision() == "REAL64");

@@ -111,9 +111,9 @@ add_test(NAME occam2.run.stop
 add_test(NAME occam2.run.overflow
          COMMAND ${EXPECT_EXIT} 1 -e "^t800emu: .*overflow\\.occ:7:5: run-time error: INT arithmetic overflow$"
                  -- ${T800EMU_BIN} run ${RUN_DIR}/overflow.occ)
-add_test(NAME occam2.run.dpower_refused
-         COMMAND ${EXPECT_CHECK} 2 "^.*dpower\\.occ:5:[0-9]+: error: DPOWER is not costed yet, so a program calling it is not run, expected one of SIN, COS, ATAN, .*$"
-                 ${T800EMU_BIN} run ${RUN_DIR}/dpower.occ)
+add_test(NAME occam2.run.dpower
+         COMMAND ${EXPECT_EXIT} 0 -o "^1024$"
+                 -- ${T800EMU_BIN} run ${RUN_DIR}/dpower.occ)
 add_test(NAME occam2.run.maths_timing
          COMMAND ${EXPECT_EXIT} 0 -o "^ATAN 0.5 [0-9]+$" -o "^ALOG 2.0 [0-9]+$"
                  -- ${T800EMU_BIN} run ${PROJECT_SOURCE_DIR}/docs/examples/occam/maths_timing.occ --priority high)

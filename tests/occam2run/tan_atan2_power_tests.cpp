@@ -61,3 +61,16 @@ TEST_CASE("POWER takes Base.r and Expn.r, passed last first") {
   check({"", "REAL32 b, e, y:\n", "b, e := 2.0(REAL32), 1.0(REAL32)\n", "y := POWER (b, e)\n", print("INT ROUND y")}, "2 ",
         library("POWER", 2.0, 1.0) + store);
 }
+
+TEST_CASE("DPOWER takes the addresses of Base.r and Expn.r, passed last first") {
+  // REAL64 b, e, y: slots 0-1, 2-3, 4-5; `ldlp e; ldlp b` as call_cost passes them
+  const std::int64_t store = cyc(Instr::ldlp, 4) + cyc(Instr::fpstnldb) + cyc(Instr::fpchkerr);
+  // 2^10 = 1024; 10^0.5 = 3.16227766017; 2^1 = 2 (Expn.r = 1: Base.r)
+  check({"", "REAL64 b, e, y:\n", "b, e := 2.0(REAL64), 10.0(REAL64)\n", "y := DPOWER (b, e)\n", print("INT ROUND y")}, "1024 ",
+        library("DPOWER", 2.0, 10.0) + store);
+  check({"", "REAL64 b, e, y:\n", "b, e := 10.0(REAL64), 0.5(REAL64)\n", "y := DPOWER (b, e)\n",
+         print("INT ROUND (y * 1000000.0(REAL64))")},
+        "3162278 ", library("DPOWER", 10.0, 0.5) + store);
+  check({"", "REAL64 b, e, y:\n", "b, e := 2.0(REAL64), 1.0(REAL64)\n", "y := DPOWER (b, e)\n", print("INT ROUND y")}, "2 ",
+        library("DPOWER", 2.0, 1.0) + store);
+}
